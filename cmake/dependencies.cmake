@@ -1,0 +1,16 @@
+# Every dependency comes from Debian's archive (scripts/install-deps.sh) and is
+# used through its imported target.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)          # Eigen3::Eigen
+find_package(Boost 1.74 REQUIRED CONFIG)             # Boost::headers (Multiprecision, Math)
+find_package(HDF5 1.10 REQUIRED COMPONENTS C)        # HDF5::HDF5
+find_package(tomlplusplus 3 REQUIRED)                # tomlplusplus::tomlplusplus
+find_package(CLI11 2 REQUIRED CONFIG)                # CLI11::CLI11
+
+if(VERIDEM_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED)                  # GTest::gtest_main
+  find_package(rapidcheck REQUIRED CONFIG)           # rapidcheck, rapidcheck_gtest (no version file)
+  include(GoogleTest)
+endif()
+if(VERIDEM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)                   # benchmark::benchmark
+endif()

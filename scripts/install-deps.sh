@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Install veridem's build and test dependencies from Debian's archive.
+# Idempotent: installs only what is missing, so it is cheap to call before every build.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libboost-dev
+  libgtest-dev librapidcheck-dev libbenchmark-dev
+  libhdf5-dev hdf5-tools
+  libtomlplusplus-dev libcli11-dev
+  python3-numpy python3-h5py python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}" >&2
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -1,0 +1,31 @@
+# The simulator: one static library and the veridem command.
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE VERIDEM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT VERIDEM_GIT_COMMIT)
+  set(VERIDEM_GIT_COMMIT unknown)
+endif()
+configure_file(veridem/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
+add_library(veridem_core STATIC
+  veridem/precision.cpp
+  veridem/contact/law_registry.cpp
+  veridem/scene/load_scene.cpp
+  veridem/scene/nearest_name.cpp
+  veridem/io/h5_file.cpp
+  veridem/protocol/progress.cpp
+  veridem/protocol/run_scene.cpp
+  veridem/protocol/collide.cpp
+  veridem/instantiate/run_float.cpp
+  veridem/instantiate/run_double.cpp
+  veridem/instantiate/run_long_double.cpp
+  veridem/instantiate/run_float128.cpp
+  veridem/instantiate/run_bin50.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+target_include_directories(veridem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(veridem_core PUBLIC veridem_flags Eigen3::Eigen Boost::headers HDF5::HDF5
+                      tomlplusplus::tomlplusplus quadmath)  # quadmath: float128, ships with GCC
+target_precompile_headers(veridem_core PRIVATE veridem/linalg.hpp)
+
+add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/cli/collide_command.cpp)
+target_link_libraries(veridem PRIVATE veridem_core veridem_reference CLI11::CLI11)

@@ -1,0 +1,23 @@
+// veridem: a verification-focused reference DEM code.  `veridem --help`.
+#include "veridem/cli/commands.hpp"
+#include "veridem/version.hpp"
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  CLI::App app{"veridem: a reference discrete element code for frictionless spheres (docs/ explains the model)"};
+  app.set_version_flag("--version", veridem::version_string());
+  app.require_subcommand(1);
+  const veridem::cli::Command run = veridem::cli::add_run_command(app);
+  const veridem::cli::Command collide = veridem::cli::add_collide_command(app);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (app.got_subcommand("run")) return run();
+    if (app.got_subcommand("collide")) return collide();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "veridem: error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,67 @@
+// veridem run SCENE.toml [-o OUT.h5]
+#include "veridem/cli/commands.hpp"
+#include "veridem/protocol/run_scene.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <unistd.h>
+
+namespace veridem::cli {
+namespace {
+
+struct RunArgs {
+  std::string scene_path, output;
+  bool quiet = false;
+};
+
+void print_summary(const Scene& scene, const RunSummary& s, const std::string& output) {
+  std::printf("scene %s: %s precision, dt = %.6g s, k* = k/(2<r>) = %.6g Pa\n", scene.path.c_str(),
+              std::string(precision_names[static_cast<int>(scene.precision)]).c_str(), s.dt, s.k_star);
+  std::printf("%-14s %9s %9s %12s %12s %9s %9s %7s %7s\n", "stage", "steps", "nu", "P/k*", "sigma_dev/k*", "F_v",
+              "F_dev", "C", "C*");
+  for (const auto& st : s.stages) {
+    const auto& x = st.last;
+    std::printf("%-14s %9zu %9.5f %12.5e %12.5e %9.5f %9.5f %7.4f %7.4f\n", st.name.c_str(), st.steps, x.volume_fraction,
+                x.pressure / s.k_star, x.stress_dev / s.k_star, x.fabric_v, x.fabric_dev, x.coordination,
+                x.coordination_nonrattler);
+  }
+  for (const auto& st : s.stages) std::printf("  %s: %s\n", st.name.c_str(), st.outcome.c_str());
+  if (!output.empty()) std::printf("wrote %s\n", output.c_str());
+}
+
+// Fails before a long run rather than after it.
+void check_writable(const std::string& output) {
+  const std::filesystem::path folder = std::filesystem::absolute(output).parent_path();
+  if (!std::filesystem::is_directory(folder) || access(folder.c_str(), W_OK) != 0)
+    throw std::runtime_error("cannot write " + output + ": folder " + folder.string() + " is missing or not writable");
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run a scene's protocol stages and write an HDF5 file.");
+  run->footer("Example:\n  veridem run scenes/default.toml -o default.h5");
+  run->add_option("scene", args->scene_path, "Scene file (TOML, docs/scenes.md)")->required()->check(CLI::ExistingFile);
+  run->add_option("-o,--output", args->output, "HDF5 output file (default: the scene's [output] file, else SCENE.h5)");
+  run->add_flag("-q,--quiet", args->quiet, "No progress line");
+  return [args]() {
+    Scene scene;
+    try {
+      scene = load_scene(args->scene_path);
+    } catch (const SceneError& e) {
+      std::fprintf(stderr, "veridem: scene error: %s\n", e.what());
+      return 2;
+    }
+    std::string output = args->output;
+    if (output.empty()) output = scene.output.file;
+    if (output.empty()) output = std::filesystem::path(args->scene_path).filename().replace_extension(".h5").string();
+    check_writable(output);
+    const RunSummary summary = run_scene(scene, RunOptions{output, !args->quiet});
+    print_summary(scene, summary, output);
+    return 0;
+  };
+}
+
+}  // namespace veridem::cli

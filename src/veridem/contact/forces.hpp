@@ -1,0 +1,45 @@
+// The force loop: visits each contact once, asks the law for its normal
+// force, and applies it with opposite signs to the two particles.
+#pragma once
+
+#include "veridem/contact/pair_geometry.hpp"
+#include "veridem/partition/cell_list.hpp"
+
+#include <vector>
+
+namespace veridem {
+
+// Calls visit(i, j, l, geometry, f_n) for every contact (delta > 0), where
+// f_n is the law's normal force (repulsive positive).  The force on i is
+// -f_n n and on j +f_n n.  Observables and the force loop share this, so
+// they can never disagree on what a contact is.
+template <class Model, class T, class Visit>
+void for_each_contact(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
+                      Visit&& visit) {
+  using Law = typename Model::contact_law;
+  const auto& x = s.particles;
+  cells.for_each_overlapping_pair(s, [&](std::size_t i, std::size_t j, const Vec3<T>& l) {
+    PairGeometry<T> g = pair_geometry(l, x.radius[i] + x.radius[j]);
+    if constexpr (Law::reads_overlap_rate)
+      g.overlap_rate = overlap_rate(g, l, x.velocity[i], x.velocity[j], s.box.strain_rate);
+    const T f_n = Law::normal_force(g, p.contact);
+    visit(i, j, l, g, f_n);
+  });
+}
+
+// Total force on every particle: contact forces plus body effects.
+template <class Model, class T>
+void compute_forces(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
+                    std::vector<Vec3<T>>& force) {
+  force.assign(s.particles.size(), Vec3<T>::Zero());
+  for_each_contact<Model>(s, cells, p, [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
+                                          const T& f_n) {
+    const Vec3<T> f = f_n * g.normal;
+    force[i] -= f;
+    force[j] += f;
+  });
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    Model::add_body_forces(force[i], s.particles.velocity[i], p);
+}
+
+}  // namespace veridem

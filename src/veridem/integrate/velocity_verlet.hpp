@@ -1,0 +1,96 @@
+// Velocity Verlet (kick-drift-kick) with the affine box deformation.
+//
+//   v(t+dt/2) = v(t) + dt/2 F(t)/m
+//   x(t+dt)   = x(t) + dt v(t+dt/2), then the box strains by rate*dt and
+//               every position is scaled with it (affine), then wrapped
+//   F(t+dt)   = F(x(t+dt), v(t+dt/2))    velocity-dependent forces (dashpot,
+//               background) see the half-step velocity, as in LAMMPS
+//   v(t+dt)   = v(t+dt/2) + dt/2 F(t+dt)/m
+//
+// Second order for conservative forces; the observed order with damping is
+// reported in docs/verification.md.
+#pragma once
+
+#include "veridem/contact/forces.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace veridem {
+
+template <class Model, class T> class Simulation {
+ public:
+  using Params = typename Model::template Params<T>;
+
+  Simulation(System<T> system, Params params, T dt) : s_(std::move(system)), p_(std::move(params)), dt_(dt) {
+    r_max_ = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
+    refresh_forces();
+  }
+
+  void step() {
+    auto& x = s_.particles.position;
+    auto& v = s_.particles.velocity;
+    const auto& m = s_.particles.mass;
+    const std::size_t n = s_.particles.size();
+    for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
+    for (std::size_t i = 0; i < n; ++i) x[i] += dt_ * v[i];
+    deform_box();
+    refresh_forces();
+    for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
+    s_.time += dt_;
+  }
+
+  // Prescribed true strain rate of the box edges from now on [1/s].
+  void set_strain_rate(const Vec3<T>& rate) {
+    s_.box.strain_rate = rate;
+    refresh_forces();  // the overlap rate includes the affine flow
+  }
+
+  // Applies a strain step instantly (an affine jump, used by probes).
+  void apply_strain(const Vec3<T>& strain) {
+    scale_affinely([&] { s_.box.strain += strain; });
+    refresh_forces();
+  }
+
+  const System<T>& system() const { return s_; }
+  const Params& params() const { return p_; }
+  const CellList<T>& cells() const { return cells_; }
+  const std::vector<Vec3<T>>& forces() const { return force_; }
+  const T& dt() const { return dt_; }
+
+ private:
+  void deform_box() {
+    if (s_.box.strain_rate.isZero()) {
+      wrap_positions();
+      return;
+    }
+    scale_affinely([&] { s_.box.strain += dt_ * s_.box.strain_rate; });
+  }
+
+  template <class Change> void scale_affinely(Change&& change_strain) {
+    const Vec3<T> before = s_.box.edges();
+    change_strain();
+    const Vec3<T> factor = s_.box.edges().cwiseQuotient(before);
+    for (auto& x : s_.particles.position) x = x.cwiseProduct(factor);
+    wrap_positions();
+  }
+
+  void wrap_positions() {
+    const Vec3<T> L = s_.box.edges();
+    for (auto& x : s_.particles.position) x = wrap(x, L);
+  }
+
+  void refresh_forces() {
+    cells_.build(s_, r_max_);
+    compute_forces<Model>(s_, cells_, p_, force_);
+  }
+
+  System<T> s_;
+  Params p_;
+  T dt_;
+  T r_max_;
+  CellList<T> cells_;
+  std::vector<Vec3<T>> force_;
+};
+
+}  // namespace veridem

@@ -1,0 +1,64 @@
+// The one place veridem touches HDF5 (C API, RAII).
+//
+// A file is written under a temporary name beside its destination and
+// renamed over it only by commit(): a failed or interrupted run never leaves
+// a half-written file and never damages an existing one.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace veridem::h5 {
+
+// An HDF5 object handle closed on destruction.
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t));
+  Handle(Handle&& o) noexcept;
+  Handle& operator=(Handle&& o) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle();
+  hid_t id() const { return id_; }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+// A group or dataset: anything that holds attributes (and, for a group, children).
+class Node {
+ public:
+  explicit Node(Handle h) : h_(std::move(h)) {}
+  Node group(const std::string& name) const;  // creates it
+  void attribute(const std::string& name, const std::string& value) const;
+  void attribute(const std::string& name, double value) const;
+  void attribute(const std::string& name, const std::vector<long long>& value) const;
+  void string(const std::string& name, const std::string& value) const;  // scalar string dataset
+  // float64 dataset of the given shape (row-major); returns it for attributes.
+  Node dataset(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& shape) const;
+  void integers(const std::string& name, const std::vector<long long>& data, const std::vector<std::size_t>& shape) const;
+  hid_t id() const { return h_.id(); }
+
+ private:
+  Handle h_;
+};
+
+class OutputFile {
+ public:
+  explicit OutputFile(std::string destination);  // creates the temporary file
+  ~OutputFile();                                  // removes it unless committed
+  Node root() const;
+  void commit();  // closes and renames onto the destination
+
+ private:
+  std::string destination_, temporary_;
+  Handle file_;
+  bool committed_ = false;
+};
+
+}  // namespace veridem::h5

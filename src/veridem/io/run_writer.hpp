@@ -1,0 +1,95 @@
+// Writes a run's HDF5 file (layout in docs/output-format.md): the scene
+// text, the run's metadata, and per stage the sampled time series and the
+// final state (exact in any precision, io/exact_values.hpp).
+#pragma once
+
+#include "veridem/io/exact_values.hpp"
+#include "veridem/protocol/stages.hpp"
+#include "veridem/version.hpp"
+
+#include <functional>
+
+namespace veridem {
+
+namespace detail {
+template <class T> void write_series(const h5::Node& g, const std::vector<Snapshot<T>>& series) {
+  const std::size_t n = series.size();
+  auto scalar = [&](const char* name, auto get, const char* units) {
+    std::vector<double> v;
+    for (const auto& s : series) v.push_back(static_cast<double>(get(s)));
+    g.dataset(name, v, {n}).attribute("units", units);
+  };
+  auto vector3 = [&](const char* name, auto get, const char* units) {
+    std::vector<double> v;
+    for (const auto& s : series)
+      for (int k = 0; k < 3; ++k) v.push_back(static_cast<double>(get(s)[k]));
+    g.dataset(name, v, {n, 3}).attribute("units", units);
+  };
+  auto tensor = [&](const char* name, auto get, const char* units) {
+    std::vector<double> v;
+    for (const auto& s : series)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) v.push_back(static_cast<double>(get(s)(a, b)));
+    g.dataset(name, v, {n, 3, 3}).attribute("units", units);
+  };
+  scalar("time", [](const auto& s) { return s.time; }, "s");
+  vector3("strain", [](const auto& s) { return s.strain; }, "1");
+  vector3("edges", [](const auto& s) { return s.edges; }, "m");
+  scalar("volume_fraction", [](const auto& s) { return s.volume_fraction; }, "1");
+  tensor("stress", [](const auto& s) { return s.stress; }, "Pa");
+  tensor("fabric", [](const auto& s) { return s.fabric; }, "1");
+  scalar("pressure", [](const auto& s) { return s.pressure; }, "Pa");
+  scalar("stress_dev", [](const auto& s) { return s.stress_dev; }, "Pa");
+  scalar("fabric_v", [](const auto& s) { return s.fabric_v; }, "1");
+  scalar("fabric_dev", [](const auto& s) { return s.fabric_dev; }, "1");
+  scalar("strain_v", [](const auto& s) { return s.strain_v; }, "1");
+  scalar("strain_dev", [](const auto& s) { return s.strain_dev; }, "1");
+  scalar("coordination", [](const auto& s) { return s.coordination; }, "1");
+  scalar("coordination_nonrattler", [](const auto& s) { return s.coordination_nonrattler; }, "1");
+  scalar("rattler_fraction", [](const auto& s) { return s.rattler_fraction; }, "1");
+  scalar("kinetic_energy", [](const auto& s) { return s.kinetic_energy; }, "J");
+  scalar("elastic_energy", [](const auto& s) { return s.elastic_energy; }, "J");
+  scalar("dissipation_rate", [](const auto& s) { return s.dissipation_rate; }, "W");
+  scalar("contacts", [](const auto& s) { return double(s.contacts); }, "1");
+}
+}  // namespace detail
+
+template <class T> void write_state(const h5::Node& g, const System<T>& s) {
+  const std::size_t n = s.particles.size();
+  write_exact(g, "position", flatten(s.particles.position), {n, 3});
+  write_exact(g, "velocity", flatten(s.particles.velocity), {n, 3});
+  write_exact(g, "radius", s.particles.radius, {n});
+  write_exact(g, "mass", s.particles.mass, {n});
+  const auto& b = s.box;
+  write_exact(g, "box_reference_edges", std::vector<T>{b.reference_edges.x(), b.reference_edges.y(), b.reference_edges.z()}, {3});
+  write_exact(g, "box_strain", std::vector<T>{b.strain.x(), b.strain.y(), b.strain.z()}, {3});
+  write_exact(g, "time", std::vector<T>{s.time}, {});
+}
+
+template <class T>
+void write_run(const std::string& path, const Scene& scene, const std::vector<StageRecord<T>>& records, const T& dt,
+               const T& k_star) {
+  h5::OutputFile file(path);
+  const h5::Node root = file.root();
+  root.attribute("format", "veridem-run");
+  root.attribute("format_version", std::vector<long long>{0, 1});
+  root.attribute("generator", version_string());
+  root.attribute("precision", std::string(precision_name<T>()));
+  root.attribute("seed", std::to_string(scene.seed));
+  root.attribute("contact_end", scene.contact_end);
+  root.attribute("units", "SI (m, kg, s); stress compression positive");
+  root.attribute("dt", to_decimal(dt));
+  root.attribute("k_star", static_cast<double>(k_star));
+  root.string("scene", scene.source_text);
+  const h5::Node stages = root.group("stages");
+  for (const auto& r : records) {
+    const h5::Node g = stages.group(r.name);
+    g.attribute("outcome", r.outcome);
+    g.attribute("steps", std::vector<long long>{static_cast<long long>(r.steps)});
+    detail::write_series(g.group("series"), r.series);
+    write_state(g.group("state"), r.final_state);
+  }
+  file.commit();
+}
+
+}  // namespace veridem

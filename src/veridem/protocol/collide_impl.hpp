@@ -1,0 +1,85 @@
+// The body of collide_in<T>; included by the per-precision instantiation files.
+#pragma once
+
+#include "veridem/contact/law_registry.hpp"
+#include "veridem/contact/pair_timescales.hpp"
+#include "veridem/protocol/collide.hpp"
+#include "veridem/protocol/collision.hpp"
+
+#include <stdexcept>
+
+namespace veridem {
+
+namespace detail {
+template <class T> void assign_effect(LinearSpring::Params<T>& p, const T& k, const T&) { p.k = k; }
+template <class T> void assign_effect(NormalDashpot::Params<T>& p, const T&, const T& gamma) { p.gamma = gamma; }
+
+template <class T> T positive_option(const std::string& text, const char* option, bool zero_allowed) {
+  T value;
+  try {
+    value = from_decimal<T>(text);
+  } catch (const std::exception&) {
+    throw std::invalid_argument(std::string(option) + ": '" + text + "' is not a number");
+  }
+  if (!(zero_allowed ? value >= 0 : value > 0) || !boost::math::isfinite(value))
+    throw std::invalid_argument(std::string(option) + " = " + text + (zero_allowed ? " must be >= 0" : " must be > 0"));
+  return value;
+}
+
+// Parameters for each registry shape; effects absent from the model are ignored.
+template <class M, class T> typename M::template Params<T> make_collision_params(const T& k, const T& gamma, const T& gamma_b) {
+  typename M::template Params<T> p{};
+  std::apply([&](auto&... e) { ((assign_effect(e, k, gamma)), ...); }, p.contact.of_effect);
+  std::apply([&](auto&... b) { ((b.gamma_b = gamma_b), ...); }, p.body);
+  return p;
+}
+}  // namespace detail
+
+template <class T> CollideResult collide_in(const CollideInput& in) {
+  using detail::positive_option;
+  using std::sqrt;
+  CollisionSetup<T> c;
+  c.r1 = positive_option<T>(in.r1, "--r1", false);
+  c.r2 = positive_option<T>(in.r2, "--r2", false);
+  const T k = positive_option<T>(in.k, "--k", false);
+  const T gamma = positive_option<T>(in.gamma, "--gamma", true);
+  const T gamma_b = positive_option<T>(in.gamma_b, "--gamma-b", true);
+  const T rho = positive_option<T>(in.rho, "--rho", false);
+  const T v0 = positive_option<T>(in.v0, "--v0", false);
+  const T divisor = positive_option<T>(in.dt_divisor, "--dt-frac", false);
+  if (in.end != "overlap" && in.end != "force") throw std::invalid_argument("--end must be 'overlap' or 'force', not '" + in.end + "'");
+  c.m1 = sphere_volume(c.r1) * rho;
+  c.m2 = sphere_volume(c.r2) * rho;
+  const T m_red = reduced_mass(c.m1, c.m2);
+  // dt from this pair's contact time; an over-damped pair has none, so its
+  // undamped half period pi/omega0 stands in.
+  T t_c = contact_duration(m_red, k, gamma);
+  const T half_period = pi<T>() / sqrt(k / m_red);
+  if (boost::math::isnan(t_c)) t_c = half_period;
+  c.dt = t_c / divisor;
+  if (!(c.dt < verlet_stability_limit(m_red, k)))
+    throw std::invalid_argument("--dt-frac " + in.dt_divisor + " gives a time step above the stability limit 2/omega0; use a larger divisor");
+  // Contact begins 3/10 of a half period in: mid-step for any divisor, so
+  // the onset is never aligned with the step grid.
+  c.gap = v0 * half_period * 3 / 10;
+  c.v1 = v0 * c.m2 / (c.m1 + c.m2);
+  c.v2 = -v0 * c.m1 / (c.m1 + c.m2);
+
+  std::vector<std::string> effects{"linear_spring"};
+  if (gamma > 0) effects.push_back("normal_dashpot");
+  if (gamma_b > 0) effects.push_back("background_dissipation");
+  const bool force_end = in.end == "force" && gamma > 0;  // without a dashpot the two ends coincide
+  const ModelChoice choice = select_model(effects, force_end ? "force" : "overlap");
+  const CollisionMeasurement<T> m = with_model(choice.index, [&]<class M>() {
+    return measure_collision<M>(c, detail::make_collision_params<M>(k, gamma, gamma_b), k, gamma, force_end);
+  });
+
+  const System<T> start = collision_system(c);
+  const T centre_distance = start.particles.position[1].x() - start.particles.position[0].x();  // exact (Sterbenz)
+  auto wide = [](const T& x) { return bin50(x); };
+  return {double(m.e), double(m.t_c), double(m.t_start), double(m.max_overlap), double(c.dt), m.steps,
+          wide(c.r1), wide(c.r2), wide(c.m1), wide(c.m2), wide(k), wide(gamma), wide(gamma_b),
+          wide(centre_distance) - wide(c.r1) - wide(c.r2), wide(c.v1), wide(c.v2)};
+}
+
+}  // namespace veridem

@@ -1,0 +1,101 @@
+// One head-on collision of two free spheres, measured the way the
+// reference (reference/two_body_collision.hpp) defines it.
+//
+// Sphere 1 (radius r1) and sphere 2 (r2) start on the x axis of a periodic
+// cube of edge 4 (r1 + r2), a surface gap `gap` apart, approaching with
+// relative speed v0 and zero total momentum.  Measured from the trajectory:
+//   t_start  when the overlap delta first turns positive,
+//   t_end    when delta returns to 0 (contact_end = overlap) or the force
+//            k delta + gamma d delta/dt reaches 0 (contact_end = force),
+//   t_c = t_end - t_start,  e = -u(t_end) / u(t_start),  u = d delta/dt.
+// Crossing times and u are interpolated linearly between the two steps that
+// bracket the crossing (second-order accurate for smooth crossings), so the
+// measurement converges with dt rather than being quantised to whole steps.
+#pragma once
+
+#include "veridem/integrate/velocity_verlet.hpp"
+
+#include <stdexcept>
+
+namespace veridem {
+
+template <class T> struct CollisionSetup {
+  T r1, r2, m1, m2;
+  T gap;     // initial surface gap [m]
+  T v1, v2;  // initial velocities along +x [m/s]
+  T dt;
+};
+
+template <class T> struct CollisionMeasurement {
+  T t_start, t_c, e, max_overlap;
+  std::size_t steps;
+};
+
+// Two spheres on the x axis, centred in the box.
+template <class T> System<T> collision_system(const CollisionSetup<T>& c) {
+  System<T> s;
+  const T edge = 4 * (c.r1 + c.r2);
+  s.box.reference_edges = Vec3<T>(edge, edge, edge);
+  const T distance = c.r1 + c.r2 + c.gap;
+  const T middle = edge / 2;
+  s.particles.position = {Vec3<T>(middle - distance / 2, middle, middle), Vec3<T>(middle + distance / 2, middle, middle)};
+  s.particles.velocity = {Vec3<T>(c.v1, 0, 0), Vec3<T>(c.v2, 0, 0)};
+  s.particles.radius = {c.r1, c.r2};
+  s.particles.mass = {c.m1, c.m2};
+  return s;
+}
+
+template <class Model, class T>
+CollisionMeasurement<T> measure_collision(const CollisionSetup<T>& c, const typename Model::template Params<T>& params,
+                                          const T& k, const T& gamma, bool ends_at_zero_force) {
+  Simulation<Model, T> sim(collision_system(c), params, c.dt);
+  struct Sample {
+    T time, overlap, rate, force;
+  };
+  auto sample = [&]() {
+    const System<T>& s = sim.system();
+    const Vec3<T> l = minimum_image(s.particles.position[0], s.particles.position[1], s.box.edges());
+    const T overlap = c.r1 + c.r2 - l.x();
+    const T rate = s.particles.velocity[0].x() - s.particles.velocity[1].x();
+    return Sample{s.time, overlap, rate, k * overlap + gamma * rate};
+  };
+  auto crossing = [](const Sample& a, const Sample& b, T Sample::*of) {
+    const T w = (a.*of) / ((a.*of) - (b.*of));  // fraction of the step at which `of` crosses 0
+    return Sample{a.time + w * (b.time - a.time), 0, a.rate + w * (b.rate - a.rate), 0};
+  };
+  using std::abs;
+  using std::sqrt;
+  const T m_red = c.m1 * c.m2 / (c.m1 + c.m2);
+  const T approach_time = c.gap / abs(c.v1 - c.v2);
+  // Generous bound: the approach plus 200 undamped half periods.
+  const T bound = approach_time * 4 + 200 * pi<T>() / sqrt(k / m_red);
+  const std::size_t max_steps = static_cast<std::size_t>(bound / c.dt) + 10;
+  CollisionMeasurement<T> m{};
+  Sample previous = sample();
+  bool touching = false;
+  Sample start{};
+  for (std::size_t step = 1; step <= max_steps; ++step) {
+    sim.step();
+    const Sample now = sample();
+    if (!touching && previous.overlap <= 0 && now.overlap > 0) {
+      touching = true;
+      start = crossing(previous, now, &Sample::overlap);
+    } else if (touching) {
+      if (now.overlap > m.max_overlap) m.max_overlap = now.overlap;
+      const bool ended = ends_at_zero_force ? now.force <= 0 : now.overlap <= 0;
+      if (ended) {
+        const Sample end = crossing(previous, now, ends_at_zero_force ? &Sample::force : &Sample::overlap);
+        m.t_start = start.time;
+        m.t_c = end.time - start.time;
+        m.e = -end.rate / start.rate;
+        m.steps = step;
+        return m;
+      }
+    }
+    previous = now;
+  }
+  throw std::runtime_error(touching ? "collide: the contact did not end (over-damped with contact_end = overlap?)"
+                                    : "collide: the spheres never touched");
+}
+
+}  // namespace veridem

@@ -1,0 +1,69 @@
+// The body of run_scene_in<T>; included only by the per-precision
+// instantiation files, so each precision compiles in its own unit.
+#pragma once
+
+#include "veridem/contact/pair_timescales.hpp"
+#include "veridem/io/run_writer.hpp"
+#include "veridem/protocol/initial_state.hpp"
+#include "veridem/protocol/run_scene.hpp"
+#include "veridem/protocol/stages.hpp"
+#include "veridem/scene/model_params.hpp"
+
+#include <algorithm>
+
+namespace veridem {
+
+template <class T> Snapshot<double> to_double(const Snapshot<T>& s) {
+  auto d = [](const auto& x) { return static_cast<double>(x); };
+  return {d(s.time), s.strain.template cast<double>(), s.edges.template cast<double>(), d(s.volume_fraction),
+          s.stress.template cast<double>(), s.fabric.template cast<double>(), d(s.pressure), d(s.stress_dev),
+          d(s.fabric_v), d(s.fabric_dev), d(s.strain_v), d(s.strain_dev), d(s.coordination),
+          d(s.coordination_nonrattler), d(s.rattler_fraction), d(s.kinetic_energy), d(s.elastic_energy),
+          d(s.dissipation_rate), s.contacts};
+}
+
+// dt from the scene: seconds, or t_c of the two smallest spheres / divisor.
+template <class T> T time_step(const Scene& scene, const Particles<T>& p) {
+  if (scene.time_step.seconds) return scene.time_step.seconds->as<T>();
+  const std::size_t lightest = std::min_element(p.mass.begin(), p.mass.end()) - p.mass.begin();
+  const T m_red = reduced_mass(p.mass[lightest], p.mass[lightest]);
+  const T k = scene.effect("linear_spring")->parameters.at("k").as<T>();
+  const EffectSpec* dashpot = scene.effect("normal_dashpot");
+  const T gamma = dashpot ? dashpot->parameters.at("gamma").as<T>() : T(0);
+  return contact_duration(m_red, k, gamma) / scene.time_step.tc_divisor->as<T>();
+}
+
+template <class T> T nominal_mean_radius(const Scene& scene, const Particles<T>& p) {
+  if (scene.particles.radius) return scene.particles.radius->mean.as<T>();
+  T sum = 0;
+  for (const T& r : p.radius) sum += r;
+  return sum / T(p.size());
+}
+
+template <class M, class T> RunSummary run_model(const Scene& scene, const RunOptions& options) {
+  RandomStream random(scene.seed);
+  System<T> system = initial_system<T>(scene, random);
+  const Stage& first = scene.stages.front();
+  if (first.kind == StageKind::randomise) {
+    randomise_positions(system, random);
+    randomise_velocities(system, random, first.at("speed").as<T>());
+  }
+  const T dt = time_step(scene, system.particles);
+  const T k = scene.effect("linear_spring")->parameters.at("k").as<T>();
+  const T k_star = k / (2 * nominal_mean_radius(scene, system.particles));
+  Simulation<M, T> sim(std::move(system), model_params<M, T>(scene), dt);
+  Progress progress(options.progress);
+  StageRunner<M, T> runner(sim, scene.output.sample_every, progress);
+  std::vector<StageRecord<T>> records;
+  for (std::size_t i = 0; i < scene.stages.size(); ++i) records.push_back(runner.run(scene.stages[i], i + 1));
+  if (!options.output_file.empty()) write_run(options.output_file, scene, records, dt, k_star);
+  RunSummary summary{double(dt), double(k_star), {}};
+  for (const auto& r : records) summary.stages.push_back({r.name, r.outcome, r.steps, to_double(r.series.back())});
+  return summary;
+}
+
+template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions& options) {
+  return with_model(scene.model_index, [&]<class M>() { return run_model<M, T>(scene, options); });
+}
+
+}  // namespace veridem

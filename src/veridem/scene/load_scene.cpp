@@ -1,0 +1,398 @@
+// TOML -> validated Scene.  Every error names the key and its line.
+#include "veridem/contact/law_registry.hpp"
+#include "veridem/contact/pair_timescales.hpp"
+#include "veridem/scene/nearest_name.hpp"
+#include "veridem/scene/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+namespace veridem {
+
+std::string SourcePlace::str() const {
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+const EffectSpec* Scene::effect(const std::string& name) const {
+  for (const auto& e : effects)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+namespace {
+
+struct Reader {
+  std::string file;
+  std::vector<std::string> lines;
+
+  SourcePlace place(const toml::node& node) const {
+    const auto& b = node.source().begin;
+    return {file, static_cast<int>(b.line), static_cast<int>(b.column)};
+  }
+
+  [[noreturn]] void fail(const SourcePlace& where, const std::string& message) const {
+    throw SceneError(where.str() + ": " + message);
+  }
+  [[noreturn]] void fail(const toml::node& node, const std::string& message) const { fail(place(node), message); }
+
+  // Rejects keys of `table` that are not in `allowed`, suggesting the nearest.
+  void only_keys(const toml::table& table, const std::string& where, std::span<const std::string_view> allowed) const {
+    for (const auto& [key, value] : table) {
+      if (std::find(allowed.begin(), allowed.end(), key.str()) != allowed.end()) continue;
+      std::string message = "unknown key '" + std::string(key.str()) + "' in " + where;
+      const std::string near = nearest_name(key.str(), allowed);
+      if (!near.empty()) message += "; did you mean '" + near + "'?";
+      fail(value, message);
+    }
+  }
+
+  // The exact decimal text of a number node, read back from the source line.
+  Number number(const toml::node& node, const std::string& key) const {
+    const auto value = node.value<double>();
+    if (!value || !(node.is_integer() || node.is_floating_point()))
+      fail(node, "'" + key + "' must be a number");
+    if (!std::isfinite(*value)) fail(node, "'" + key + "' must be finite");
+    const SourcePlace where = place(node);
+    const std::string& line = lines.at(where.line - 1);
+    std::string token;
+    for (std::size_t c = where.column - 1; c < line.size(); ++c) {
+      const char ch = line[c];
+      if (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == 'e' || ch == 'E' || ch == '+' || ch == '-')
+        token += ch;
+      else if (ch != '_')
+        break;
+    }
+    if (token.empty() || std::strtod(token.c_str(), nullptr) != *value)
+      fail(where, "'" + key + "': write the number in plain decimal notation");
+    return {token, *value, where};
+  }
+
+  Number required_number(const toml::table& t, const std::string& key, const std::string& where,
+                         const SourcePlace& table_place) const {
+    const toml::node* node = t.get(key);
+    if (!node) fail(table_place, "missing key '" + key + "' in " + where);
+    return number(*node, key);
+  }
+
+  std::string string(const toml::node& node, const std::string& key) const {
+    const auto s = node.value<std::string>();
+    if (!s || !node.is_string()) fail(node, "'" + key + "' must be a string");
+    return *s;
+  }
+
+  const toml::table& table(const toml::node& node, const std::string& key) const {
+    if (!node.is_table()) fail(node, "'" + key + "' must be a table");
+    return *node.as_table();
+  }
+};
+
+// Physical checks on numbers, each with a message that says what is wrong.
+void require(const Reader& r, const Number& n, bool ok, const std::string& key, const std::string& what) {
+  if (!ok) r.fail(n.where, "'" + key + "' = " + n.decimal + " is not physical: " + what);
+}
+void positive(const Reader& r, const Number& n, const std::string& key) { require(r, n, n.value > 0, key, "must be > 0"); }
+void non_negative(const Reader& r, const Number& n, const std::string& key) {
+  require(r, n, n.value >= 0, key, "must be >= 0");
+}
+void fraction(const Reader& r, const Number& n, const std::string& key) {
+  require(r, n, n.value > 0 && n.value < 1, key, "a volume fraction must lie in (0, 1)");
+}
+
+constexpr std::string_view top_keys[] = {"seed", "precision", "particles", "box", "effects", "time_step", "stages", "output"};
+constexpr std::string_view particle_keys[] = {"count", "density", "radius", "list"};
+constexpr std::string_view radius_keys[] = {"distribution", "mean", "width_ratio"};
+constexpr std::string_view listed_particle_keys[] = {"position", "velocity", "radius"};
+constexpr std::string_view box_keys[] = {"volume_fraction", "edges"};
+constexpr std::string_view time_step_keys[] = {"seconds", "tc_divisor"};
+constexpr std::string_view output_keys[] = {"file", "sample_every"};
+constexpr std::string_view stage_types[] = {"randomise", "compress", "relax", "shear", "run"};
+
+// Each stage's keys: name, required?, check.
+struct StageKey {
+  std::string_view name;
+  bool required;
+  void (*check)(const Reader&, const Number&, const std::string&);
+};
+void nonzero(const Reader& r, const Number& n, const std::string& key) { require(r, n, n.value != 0, key, "must not be 0"); }
+
+const std::vector<StageKey>& stage_keys(StageKind kind) {
+  static const std::vector<StageKey> randomise{{"speed", true, positive}, {"duration", true, positive}};
+  static const std::vector<StageKey> compress{{"volume_fraction", true, fraction}, {"strain_rate", true, positive}};
+  static const std::vector<StageKey> relax{{"max_duration", true, positive}, {"kinetic_to_elastic", false, positive}};
+  static const std::vector<StageKey> shear{{"strain_rate", true, nonzero}, {"deviatoric_strain", true, positive}};
+  static const std::vector<StageKey> run{{"duration", true, positive}};
+  switch (kind) {
+    case StageKind::randomise: return randomise;
+    case StageKind::compress: return compress;
+    case StageKind::relax: return relax;
+    case StageKind::shear: return shear;
+    case StageKind::run: return run;
+  }
+  __builtin_unreachable();
+}
+
+std::array<Number, 3> triple(const Reader& r, const toml::node& node, const std::string& key) {
+  const toml::array* a = node.as_array();
+  if (!a || a->size() != 3) r.fail(node, "'" + key + "' must be an array of 3 numbers");
+  return {r.number((*a)[0], key), r.number((*a)[1], key), r.number((*a)[2], key)};
+}
+
+void read_particles(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
+  r.only_keys(t, "[particles]", particle_keys);
+  ParticleSpec& p = scene.particles;
+  p.density = r.required_number(t, "density", "[particles]", at);
+  positive(r, p.density, "density");
+  const toml::node* count = t.get("count");
+  const toml::node* list = t.get("list");
+  if (!count == !list) r.fail(at, "[particles] needs exactly one of 'count' (with 'radius') or 'list'");
+  if (count) {
+    const auto n = count->value<std::int64_t>();
+    if (!count->is_integer() || !n || *n < 2) r.fail(*count, "'count' must be an integer >= 2");
+    p.count = static_cast<std::size_t>(*n);
+    const toml::node* radius = t.get("radius");
+    if (!radius) r.fail(at, "missing key 'radius' in [particles] (a table: distribution, mean, width_ratio)");
+    const toml::table& rt = r.table(*radius, "radius");
+    r.only_keys(rt, "[particles.radius]", radius_keys);
+    const toml::node* dist = rt.get("distribution");
+    if (dist && r.string(*dist, "distribution") != "uniform")
+      r.fail(*dist, "'distribution' must be \"uniform\" (the paper's size distribution)");
+    RadiusDistribution d{r.required_number(rt, "mean", "[particles.radius]", r.place(*radius)),
+                         r.required_number(rt, "width_ratio", "[particles.radius]", r.place(*radius))};
+    positive(r, d.mean, "mean");
+    require(r, d.width_ratio, d.width_ratio.value >= 1, "width_ratio", "w = r_max / r_min must be >= 1");
+    p.radius = d;
+  } else {
+    if (t.get("radius")) r.fail(*t.get("radius"), "'radius' goes with 'count', not with 'list'");
+    const toml::array* a = list->as_array();
+    if (!a || !a->is_array_of_tables() || a->size() < 2)
+      r.fail(*list, "'list' must be an array of at least 2 tables [[particles.list]]");
+    for (const toml::node& entry : *a) {
+      const toml::table& e = *entry.as_table();
+      r.only_keys(e, "[[particles.list]]", listed_particle_keys);
+      ExplicitParticle ep;
+      const toml::node* pos = e.get("position");
+      if (!pos) r.fail(entry, "missing key 'position' in [[particles.list]]");
+      ep.position = triple(r, *pos, "position");
+      if (const toml::node* vel = e.get("velocity")) ep.velocity = triple(r, *vel, "velocity");
+      else ep.velocity = {Number{"0", 0, r.place(entry)}, Number{"0", 0, r.place(entry)}, Number{"0", 0, r.place(entry)}};
+      ep.radius = r.required_number(e, "radius", "[[particles.list]]", r.place(entry));
+      positive(r, ep.radius, "radius");
+      p.list.push_back(ep);
+    }
+  }
+}
+
+void read_box(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
+  r.only_keys(t, "[box]", box_keys);
+  const toml::node* nu = t.get("volume_fraction");
+  const toml::node* edges = t.get("edges");
+  if (!nu == !edges) r.fail(at, "[box] needs exactly one of 'volume_fraction' (a cube) or 'edges'");
+  if (nu) {
+    scene.box.volume_fraction = r.number(*nu, "volume_fraction");
+    fraction(r, *scene.box.volume_fraction, "volume_fraction");
+  } else {
+    scene.box.edges = triple(r, *edges, "edges");
+    for (const Number& e : *scene.box.edges) positive(r, e, "edges");
+  }
+}
+
+void read_effects(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
+  for (const auto& [key, value] : t) {
+    const std::string name(key.str());
+    if (name == "contact_end") {
+      scene.contact_end = r.string(value, name);
+      if (scene.contact_end != "overlap" && scene.contact_end != "force")
+        r.fail(value, "'contact_end' must be \"overlap\" or \"force\"");
+      continue;
+    }
+    auto registered = [&]<class Effect>() {
+      if (name != Effect::name) return false;
+      const toml::table& params = r.table(value, name);
+      r.only_keys(params, "[effects." + name + "]", Effect::parameter_names);
+      EffectSpec spec{name, {}};
+      for (std::string_view pname : Effect::parameter_names)
+        spec.parameters[std::string(pname)] =
+            r.required_number(params, std::string(pname), "[effects." + name + "]", r.place(value));
+      scene.effects.push_back(spec);
+      return true;
+    };
+    const bool known = registered.template operator()<LinearSpring>() ||
+                       registered.template operator()<NormalDashpot>() ||
+                       registered.template operator()<BackgroundDissipation>();
+    if (!known) {
+      std::vector<std::string_view> names(effect_names.begin(), effect_names.end());
+      names.push_back("contact_end");
+      std::string message = "unknown effect '" + name + "'";
+      const std::string near = nearest_name(name, names);
+      if (!near.empty()) message += "; did you mean '" + near + "'?";
+      r.fail(value, message);
+    }
+  }
+  if (const EffectSpec* s = scene.effect("linear_spring")) positive(r, s->parameters.at("k"), "k");
+  if (const EffectSpec* d = scene.effect("normal_dashpot")) non_negative(r, d->parameters.at("gamma"), "gamma");
+  if (const EffectSpec* b = scene.effect("background_dissipation"))
+    non_negative(r, b->parameters.at("gamma_b"), "gamma_b");
+  std::vector<std::string> names;
+  for (const auto& e : scene.effects) names.push_back(e.name);
+  const ModelChoice choice = select_model(names, scene.contact_end);
+  if (!choice.error.empty()) r.fail(at, "[effects]: " + choice.error);
+  scene.model_index = choice.index;
+}
+
+void read_stages(const Reader& r, const toml::node& node, Scene& scene) {
+  const toml::array* a = node.as_array();
+  if (!a || !a->is_array_of_tables() || a->empty()) r.fail(node, "'stages' must be a list of tables [[stages]]");
+  for (const toml::node& entry : *a) {
+    const toml::table& t = *entry.as_table();
+    const toml::node* type = t.get("type");
+    if (!type) r.fail(entry, "a [[stages]] table needs 'type' (randomise, compress, relax, shear or run)");
+    Stage stage;
+    stage.label = r.string(*type, "type");
+    stage.where = r.place(entry);
+    const auto found = std::find(std::begin(stage_types), std::end(stage_types), stage.label);
+    if (found == std::end(stage_types)) {
+      std::string message = "unknown stage type '" + stage.label + "'";
+      const std::string near = nearest_name(stage.label, stage_types);
+      if (!near.empty()) message += "; did you mean '" + near + "'?";
+      r.fail(*type, message);
+    }
+    stage.kind = static_cast<StageKind>(found - std::begin(stage_types));
+    std::vector<std::string_view> allowed{"type"};
+    for (const StageKey& k : stage_keys(stage.kind)) allowed.push_back(k.name);
+    r.only_keys(t, "a '" + stage.label + "' stage", allowed);
+    for (const StageKey& k : stage_keys(stage.kind)) {
+      const toml::node* v = t.get(k.name);
+      if (!v) {
+        if (k.required) r.fail(entry, "missing key '" + std::string(k.name) + "' in a '" + stage.label + "' stage");
+        continue;
+      }
+      const Number n = r.number(*v, std::string(k.name));
+      k.check(r, n, std::string(k.name));
+      stage.values[std::string(k.name)] = n;
+    }
+    scene.stages.push_back(stage);
+  }
+}
+
+// The smallest pair sets the time scale: the largest omega0 and, with a
+// dashpot, the shortest contact.
+void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
+  r.only_keys(t, "[time_step]", time_step_keys);
+  const toml::node* seconds = t.get("seconds");
+  const toml::node* divisor = t.get("tc_divisor");
+  if (!seconds == !divisor) r.fail(at, "[time_step] needs exactly one of 'seconds' or 'tc_divisor' (dt = t_c / tc_divisor)");
+  double r_min = std::numeric_limits<double>::infinity();
+  if (scene.particles.radius) {
+    const double mean = scene.particles.radius->mean.value, w = scene.particles.radius->width_ratio.value;
+    r_min = 2 * mean / (1 + w);
+  }
+  for (const auto& p : scene.particles.list) r_min = std::min(r_min, p.radius.value);
+  const double m_min = 4.0 / 3.0 * pi<double>() * r_min * r_min * r_min * scene.particles.density.value;
+  const double m_red = m_min / 2;
+  const double k = scene.effect("linear_spring")->parameters.at("k").value;
+  const EffectSpec* dashpot = scene.effect("normal_dashpot");
+  const double gamma = dashpot ? dashpot->parameters.at("gamma").value : 0.0;
+  const double limit = verlet_stability_limit(m_red, k);
+  double dt = 0;
+  if (seconds) {
+    scene.time_step.seconds = r.number(*seconds, "seconds");
+    positive(r, *scene.time_step.seconds, "seconds");
+    dt = scene.time_step.seconds->value;
+  } else {
+    scene.time_step.tc_divisor = r.number(*divisor, "tc_divisor");
+    positive(r, *scene.time_step.tc_divisor, "tc_divisor");
+    const double t_c = contact_duration(m_red, k, gamma);
+    if (std::isnan(t_c))
+      r.fail(*divisor, "'tc_divisor': the smallest pair is over-damped, so it has no contact time; give 'seconds'");
+    dt = t_c / scene.time_step.tc_divisor->value;
+  }
+  if (!(dt < limit)) {
+    std::ostringstream m;
+    m << "the time step " << dt << " s exceeds the stability limit 2/omega0 = " << limit
+      << " s of the stiffest pair (two spheres of radius " << r_min << " m)";
+    r.fail(seconds ? r.place(*seconds) : r.place(*divisor), m.str());
+  }
+}
+
+void read_output(const Reader& r, const toml::table& t, Scene& scene) {
+  r.only_keys(t, "[output]", output_keys);
+  if (const toml::node* f = t.get("file")) scene.output.file = r.string(*f, "file");
+  if (const toml::node* n = t.get("sample_every")) {
+    const auto v = n->value<std::int64_t>();
+    if (!n->is_integer() || !v || *v < 1) r.fail(*n, "'sample_every' must be an integer >= 1");
+    scene.output.sample_every = static_cast<std::size_t>(*v);
+  }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& path) {
+  Reader r{path, {}};
+  std::istringstream split(text);
+  for (std::string line; std::getline(split, line);) r.lines.push_back(line);
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw SceneError(path + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                     ": TOML syntax error: " + std::string(e.description()));
+  }
+  const SourcePlace top{path, 1, 1};
+  r.only_keys(root, "the scene", top_keys);
+  Scene scene;
+  scene.path = path;
+  scene.source_text = text;
+  if (const toml::node* seed = root.get("seed")) {
+    const auto v = seed->value<std::int64_t>();
+    if (!seed->is_integer() || !v || *v < 0) r.fail(*seed, "'seed' must be a non-negative integer");
+    scene.seed = static_cast<std::uint64_t>(*v);
+  }
+  if (const toml::node* p = root.get("precision")) {
+    const std::string name = r.string(*p, "precision");
+    const auto found = std::find(std::begin(precision_names), std::end(precision_names), name);
+    if (found == std::end(precision_names)) {
+      std::string message = "unknown precision '" + name + "' (float, double, long_double, float128, bin50)";
+      const std::string near = nearest_name(name, precision_names);
+      if (!near.empty()) message += "; did you mean '" + near + "'?";
+      r.fail(*p, message);
+    }
+    scene.precision = static_cast<Precision>(found - std::begin(precision_names));
+  }
+  auto section = [&](const char* key) -> const toml::table& {
+    const toml::node* n = root.get(key);
+    if (!n) r.fail(top, std::string("missing section [") + key + "]");
+    return r.table(*n, key);
+  };
+  read_particles(r, section("particles"), r.place(*root.get("particles")), scene);
+  read_box(r, section("box"), r.place(*root.get("box")), scene);
+  read_effects(r, section("effects"), r.place(*root.get("effects")), scene);
+  read_time_step(r, section("time_step"), r.place(*root.get("time_step")), scene);
+  const toml::node* stages = root.get("stages");
+  if (!stages) r.fail(top, "missing [[stages]]: a scene needs at least one stage");
+  read_stages(r, *stages, scene);
+  if (const toml::node* out = root.get("output")) read_output(r, r.table(*out, "output"), scene);
+  const bool placed = !scene.particles.list.empty();
+  const bool randomised = scene.stages.front().kind == StageKind::randomise;
+  if (!placed && !randomised)
+    r.fail(scene.stages.front().where, "particles given by 'count' need a first stage of type 'randomise' to place them");
+  if (placed && !scene.box.edges)
+    r.fail(r.place(*root.get("box")), "particles given by 'list' need explicit [box] 'edges'");
+  return scene;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path);
+}
+
+}  // namespace veridem

@@ -1,0 +1,54 @@
+// The periodic cuboid box and its affine deformation.
+//
+// The box is [0, L_x) x [0, L_y) x [0, L_z) with periodic images in every
+// direction.  It deforms by a prescribed diagonal (true, logarithmic) strain
+// rate: L_d(t) = L0_d exp(eps_d(t)), d eps_d/dt = rate_d.  Particle positions
+// follow the box affinely (x_d -> x_d L_d(new)/L_d(old)), as the paper's
+// group does (docs/model.md, "Box deformation").  Compression is a negative
+// strain rate.
+#pragma once
+
+#include "veridem/linalg.hpp"
+
+namespace veridem {
+
+template <class T> struct PeriodicBox {
+  Vec3<T> reference_edges;           // L0, edges at zero strain [m]
+  Vec3<T> strain = Vec3<T>::Zero();  // accumulated true strain eps_d
+  Vec3<T> strain_rate = Vec3<T>::Zero();  // current d eps_d / dt [1/s]
+
+  Vec3<T> edges() const {
+    using std::exp;
+    return Vec3<T>(reference_edges.x() * exp(strain.x()), reference_edges.y() * exp(strain.y()),
+                   reference_edges.z() * exp(strain.z()));
+  }
+  T volume() const {
+    const Vec3<T> L = edges();
+    return L.x() * L.y() * L.z();
+  }
+};
+
+// Minimum-image displacement from a to b, for positions inside the primary
+// cell (so each component of b - a lies in (-L, L)).  Valid for contacts
+// while |b - a| < L_d / 2 in every direction, which the cell list checks
+// (every edge must exceed twice the largest contact distance).
+template <class T> Vec3<T> minimum_image(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& edges) {
+  Vec3<T> d = b - a;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] > edges[k] / 2) d[k] -= edges[k];
+    else if (d[k] < -edges[k] / 2) d[k] += edges[k];
+  }
+  return d;
+}
+
+// Maps a position into the primary cell [0, L).
+template <class T> Vec3<T> wrap(Vec3<T> x, const Vec3<T>& edges) {
+  using std::floor;
+  for (int k = 0; k < 3; ++k) {
+    x[k] -= edges[k] * floor(x[k] / edges[k]);
+    if (x[k] >= edges[k]) x[k] -= edges[k];  // floor rounding can leave x == L
+  }
+  return x;
+}
+
+}  // namespace veridem
