@@ -18,9 +18,17 @@ Handle dataspace(const std::vector<std::size_t>& shape) {
   if (dims.empty()) return {check(H5Screate(H5S_SCALAR), "create a dataspace"), H5Sclose};
   return {check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "create a dataspace"), H5Sclose};
 }
-Handle string_type(std::size_t size) {
+// Creation properties without modification times, so that the same run
+// gives a byte-identical file (HDF5 stores times in object headers by default).
+Handle untimed(hid_t property_class) {
+  Handle p(check(H5Pcreate(property_class), "create a property list"), H5Pclose);
+  check_status(H5Pset_obj_track_times(p.id(), false), "turn off time tracking");
+  return p;
+}
+// Variable-length UTF-8: h5py and most readers return it as a str.
+Handle string_type() {
   Handle t(check(H5Tcopy(H5T_C_S1), "copy the string type"), H5Tclose);
-  check_status(H5Tset_size(t.id(), size ? size : 1), "size a string type");
+  check_status(H5Tset_size(t.id(), H5T_VARIABLE), "size a string type");
   check_status(H5Tset_cset(t.id(), H5T_CSET_UTF8), "set UTF-8");
   return t;
 }
@@ -38,16 +46,17 @@ Handle::~Handle() {
 }
 
 Node Node::group(const std::string& name) const {
-  return Node({check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create group " + name),
+  return Node({check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, untimed(H5P_GROUP_CREATE).id(), H5P_DEFAULT), "create group " + name),
                 H5Gclose});
 }
 
 void Node::attribute(const std::string& name, const std::string& value) const {
-  Handle type = string_type(value.size());
+  Handle type = string_type();
   Handle space = dataspace({});
+  const char* text = value.c_str();
   Handle a(check(H5Acreate2(id(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), "create attribute " + name),
            H5Aclose);
-  check_status(H5Awrite(a.id(), type.id(), value.c_str()), "write attribute " + name);
+  check_status(H5Awrite(a.id(), type.id(), &text), "write attribute " + name);
 }
 
 void Node::attribute(const std::string& name, double value) const {
@@ -65,17 +74,18 @@ void Node::attribute(const std::string& name, const std::vector<long long>& valu
 }
 
 void Node::string(const std::string& name, const std::string& value) const {
-  Handle type = string_type(value.size());
+  Handle type = string_type();
   Handle space = dataspace({});
-  Handle d(check(H5Dcreate2(id(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  const char* text = value.c_str();
+  Handle d(check(H5Dcreate2(id(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, untimed(H5P_DATASET_CREATE).id(), H5P_DEFAULT),
                  "create dataset " + name),
            H5Dclose);
-  check_status(H5Dwrite(d.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()), "write dataset " + name);
+  check_status(H5Dwrite(d.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), "write dataset " + name);
 }
 
 Node Node::dataset(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& shape) const {
   Handle space = dataspace(shape);
-  Handle d(check(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle d(check(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, untimed(H5P_DATASET_CREATE).id(), H5P_DEFAULT),
                  "create dataset " + name),
            H5Dclose);
   if (!data.empty())
@@ -85,7 +95,7 @@ Node Node::dataset(const std::string& name, const std::vector<double>& data, con
 
 void Node::integers(const std::string& name, const std::vector<long long>& data, const std::vector<std::size_t>& shape) const {
   Handle space = dataspace(shape);
-  Handle d(check(H5Dcreate2(id(), name.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle d(check(H5Dcreate2(id(), name.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT, untimed(H5P_DATASET_CREATE).id(), H5P_DEFAULT),
                  "create dataset " + name),
            H5Dclose);
   if (!data.empty())

@@ -18,7 +18,7 @@ struct CollideInput {
   std::string gamma_b = "0";                 // [kg/s]
   std::string rho = "2000";                  // [kg/m^3]
   std::string v0 = "1";                      // approach speed [m/s]
-  std::string dt_divisor = "50";             // dt = t_c / dt_divisor
+  std::string dt_divisor = "5000";           // dt = t_c / dt_divisor (e converges at first order: docs/verification.md)
   std::string end = "overlap";               // or "force"
   Precision precision = Precision::double_;
 };

@@ -1,0 +1,4 @@
+# End-to-end tests of the command (Debian's python3 has h5py and numpy).
+add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:veridem>
+                          ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli PROPERTIES LABELS default)

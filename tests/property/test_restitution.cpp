@@ -1,0 +1,129 @@
+// The measured restitution coefficient and contact time of a head-on
+// collision converge to the exact two-body solution (reference/) as dt
+// shrinks, for any radius pair, damping, background dissipation and contact
+// end, in every precision.
+//
+// Error model (docs/verification.md, "Restitution"):
+//   |e(N) - e_exact| <= C / N + F_T,   dt = t_c / N,
+// - first order in dt: the dashpot force jumps when a contact starts and
+//   ends inside a step; C depends on where in the step the jump falls, so it
+//   is estimated as the worst of the two coarsest runs, C = max(N err(N)) over
+//   N in {N0, 2 N0} (two different alignments);
+// - F_T, the round-off floor: an overlap delta is the difference of
+//   positions of size x = 2 (r1 + r2), so each force carries a relative
+//   error eps_T x / delta_max; over the N steps of a contact these add like
+//   a random walk: F_T = sqrt(N) eps_T x / delta_max.
+// The bound is checked at a finest N, 4 to 16 times finer.
+#include "reference/two_body_collision.hpp"
+#include "support/precisions.hpp"
+#include "veridem/protocol/collide.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace veridem {
+namespace {
+
+struct Case {
+  std::string r1, r2, gamma, gamma_b, end;
+};
+
+std::string describe(const Case& c) {
+  return "r1=" + c.r1 + " r2=" + c.r2 + " gamma=" + c.gamma + " gamma_b=" + c.gamma_b + " end=" + c.end;
+}
+
+// So that rapidcheck prints a failing case (found by argument-dependent lookup).
+void showValue(const Case& c, std::ostream& os) { os << describe(c); }
+
+struct Measured {
+  double e_error, t_c_error, relative_floor;
+};
+
+// v0 = 10 m/s: the largest overlap is about 1e-3 of the smaller radius, as in
+// the paper's dense packings.
+template <class T> Measured measure(const Case& c, int divisor) {
+  CollideInput in;
+  in.r1 = c.r1, in.r2 = c.r2, in.gamma = c.gamma, in.gamma_b = c.gamma_b, in.end = c.end;
+  in.v0 = "10";
+  in.dt_divisor = std::to_string(divisor);
+  in.precision = PrecisionOf<T>::value;
+  const CollideResult r = collide_in<T>(in);
+  reference::CollisionSetup s;
+  s.r1 = r.r1, s.r2 = r.r2, s.m1 = r.m1, s.m2 = r.m2, s.k = r.k, s.gamma = r.gamma, s.gamma_b = r.gamma_b;
+  s.gap = r.gap, s.v1 = r.v1, s.v2 = r.v2;
+  s.end = (c.end == "force" && r.gamma > 0) ? reference::ContactEnd::force : reference::ContactEnd::overlap;
+  const reference::CollisionResult x = reference::collide(s);
+  const double position = double(2 * (r.r1 + r.r2));
+  const double floor = std::sqrt(double(divisor)) * double(eps<T>()) * position / double(x.max_overlap);
+  return {std::abs(r.e / double(x.e) - 1), std::abs(r.t_c / double(x.t_c) - 1), floor};
+}
+
+template <class T> void check_convergence(const Case& c, int finest) {
+  std::vector<int> divisors{50, 53, 57, 61, 67};
+  std::vector<Measured> m;
+  double e_constant = 0, t_constant = 0;
+  for (int n : divisors) {
+    m.push_back(measure<T>(c, n));
+    e_constant = std::max(e_constant, n * m.back().e_error);
+    t_constant = std::max(t_constant, n * m.back().t_c_error);
+  }
+  divisors.push_back(finest);
+  m.push_back(measure<T>(c, finest));
+  const Measured& f = m.back();
+  RC_LOG() << describe(c) << " in " << precision_name<T>() << "\n";
+  for (std::size_t i = 0; i < divisors.size(); ++i)
+    RC_LOG() << "  N=" << divisors[i] << " e error " << m[i].e_error << " t_c error " << m[i].t_c_error
+             << " floor " << m[i].relative_floor << "\n";
+  RC_ASSERT(f.e_error <= e_constant / finest + f.relative_floor);
+  RC_ASSERT(f.t_c_error <= t_constant / finest + f.relative_floor);
+}
+
+// Random pairs and parameters, built from integers (radii 0.5 .. 1.5 mm in
+// 0.01 mm, gamma 0 .. 5 kg/s, gamma_b 0 .. 1 kg/s).
+rc::Gen<Case> cases() {
+  return rc::gen::apply(
+      [](int r1, int r2, int gamma, int gamma_b, bool force) {
+        auto mm = [](int hundredths) { return std::to_string(hundredths) + "e-5"; };
+        return Case{mm(r1), mm(r2), std::to_string(gamma) + "e-1", std::to_string(gamma_b) + "e-2",
+                    force ? "force" : "overlap"};
+      },
+      rc::gen::inRange(50, 151), rc::gen::inRange(50, 151), rc::gen::inRange(0, 51), rc::gen::inRange(0, 101),
+      rc::gen::arbitrary<bool>());
+}
+
+RC_GTEST_PROP(Restitution, ConvergesInDouble, ()) { check_convergence<double>(*cases(), 800); }
+RC_GTEST_PROP(Restitution, ConvergesInLongDouble, ()) { check_convergence<long double>(*cases(), 800); }
+RC_GTEST_PROP(Restitution, ConvergesInFloat, ()) { check_convergence<float>(*cases(), 400); }
+RC_GTEST_PROP(Restitution, ConvergesInFloat128, ()) { check_convergence<float128>(*cases(), 400); }
+RC_GTEST_PROP(Restitution, ConvergesInBin50, ()) { check_convergence<bin50>(*cases(), 200); }
+
+// The paper's pair (two smallest spheres, k = 1e8, gamma = 1, rho = 2000, no
+// background): e = 0.804 and t_c = 0.2279 us to the paper's digits, at the
+// collide command's default dt = t_c / 5000.
+TEST(Restitution, PaperSmallestPairGivesThePapersNumbers) {
+  const CollideResult r = collide(CollideInput{});
+  EXPECT_NEAR(r.e, 0.804, 0.0005) << "e rounds to the paper's 0.804";
+  EXPECT_NEAR(r.t_c * 1e6, 0.2279, 0.00005) << "t_c rounds to the paper's 0.2279 us";
+}
+
+// For the paper's pair the first-order term dominates cleanly (equal
+// masses, no background: the jump alignment enters only through t_start):
+// the observed order between successive halvings of dt is 1 to within the
+// O(dt^2) next term, which at N >= 200 changes it by less than 0.05.
+TEST(Restitution, PaperPairIsFirstOrderInDt) {
+  const Case paper{"0.5e-3", "0.5e-3", "1", "0", "overlap"};
+  double previous = measure<double>(paper, 200).e_error;
+  for (int n : {400, 800, 1600, 3200}) {
+    const double error = measure<double>(paper, n).e_error;
+    const double order = std::log2(previous / error);
+    std::printf("paper pair N=%4d  e error %.3e  observed order %.3f\n", n, error, order);
+    EXPECT_NEAR(order, 1.0, 0.05);
+    previous = error;
+  }
+}
+
+}  // namespace
+}  // namespace veridem

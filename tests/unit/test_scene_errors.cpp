@@ -1,0 +1,83 @@
+// Bad scenes are refused with a message naming the key and its line.
+#include "veridem/scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+namespace veridem {
+namespace {
+
+const std::string good = R"(seed = 3
+precision = "double"
+[particles]
+count = 20
+density = 2000
+radius = { distribution = "uniform", mean = 1e-3, width_ratio = 3 }
+[box]
+volume_fraction = 0.1
+[effects]
+linear_spring = { k = 1e8 }
+normal_dashpot = { gamma = 1 }
+[time_step]
+tc_divisor = 50
+[[stages]]
+type = "randomise"
+speed = 1
+duration = 1e-6
+)";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = good;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+struct BadScene {
+  const char* what;
+  std::string text;
+  std::string message;  // expected in the error, including "file:line:"
+};
+
+class SceneErrors : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(SceneErrors, NameTheKeyAndLine) {
+  const BadScene& bad = GetParam();
+  try {
+    parse_scene(bad.text, "s.toml");
+    FAIL() << "accepted: " << bad.what;
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad.message), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, SceneErrors,
+    ::testing::Values(
+        BadScene{"typo in a key", replaced("density = 2000", "densty = 2000"), "s.toml:5:10: unknown key 'densty' in [particles]; did you mean 'density'?"},
+        BadScene{"negative radius", replaced("mean = 1e-3", "mean = -1e-3"), "s.toml:6:45: 'mean' = -1e-3 is not physical: must be > 0"},
+        BadScene{"zero density", replaced("density = 2000", "density = 0"), "s.toml:5:11: 'density' = 0 is not physical"},
+        BadScene{"w below 1", replaced("width_ratio = 3", "width_ratio = 0.5"), "'width_ratio' = 0.5 is not physical: w = r_max / r_min must be >= 1"},
+        BadScene{"negative stiffness", replaced("k = 1e8", "k = -1e8"), "s.toml:10:"},
+        BadScene{"negative damping", replaced("gamma = 1", "gamma = -1"), "s.toml:11:"},
+        BadScene{"volume fraction 1", replaced("volume_fraction = 0.1", "volume_fraction = 1.0"), "s.toml:8:19: 'volume_fraction' = 1.0 is not physical: a volume fraction must lie in (0, 1)"},
+        BadScene{"unstable time step", replaced("tc_divisor = 50", "tc_divisor = 1"), "s.toml:13:14: the time step"},
+        BadScene{"unknown precision", replaced("\"double\"", "\"duoble\""), "s.toml:2:13: unknown precision 'duoble' (float, double, long_double, float128, bin50); did you mean 'double'?"},
+        BadScene{"unknown effect", replaced("normal_dashpot = {", "normal_dashpod = {"), "s.toml:11:18: unknown effect 'normal_dashpod'; did you mean 'normal_dashpot'?"},
+        BadScene{"unknown parameter", replaced("gamma = 1", "gama = 1"), "unknown key 'gama' in [effects.normal_dashpot]; did you mean 'gamma'?"},
+        BadScene{"dashpot without spring", replaced("linear_spring = { k = 1e8 }", ""), "needs 'linear_spring'"},
+        BadScene{"force end without dashpot", replaced("normal_dashpot = { gamma = 1 }", "contact_end = \"force\""), "only differs from \"overlap\" with 'normal_dashpot'"},
+        BadScene{"unknown stage", replaced("type = \"randomise\"", "type = \"randomize\""), "s.toml:15:8: unknown stage type 'randomize'; did you mean 'randomise'?"},
+        BadScene{"missing stage key", replaced("speed = 1\n", ""), "s.toml:14:1: missing key 'speed' in a 'randomise' stage"},
+        BadScene{"syntax error", replaced("seed = 3", "seed = = 3"), "s.toml:1:"},
+        BadScene{"non-decimal number", replaced("k = 1e8", "k = 0x5f5e100"), "s.toml:10:23: 'k': write the number in plain decimal notation"}));
+
+TEST(Scene, KeepsTheExactDecimalText) {
+  const Scene s = parse_scene(replaced("gamma = 1", "gamma = 0.1"), "s.toml");
+  EXPECT_EQ(s.effect("normal_dashpot")->parameters.at("gamma").decimal, "0.1");
+  // A quad run reads 0.1 from the text, not from the double nearest to it.
+  EXPECT_NE(s.effect("normal_dashpot")->parameters.at("gamma").as<float128>(), float128(0.1));
+  EXPECT_EQ(s.effect("normal_dashpot")->parameters.at("gamma").as<float128>(), float128(1) / 10);
+}
+
+}  // namespace
+}  // namespace veridem
