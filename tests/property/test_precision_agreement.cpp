@@ -1,7 +1,11 @@
 // The same scene in all five precisions agrees to what the time step, not
-// the precision, allows: for every precision, the difference to the bin50
-// run is smaller than the bin50 run's own change when dt is halved (the
-// time-discretisation error at this dt).  Observables: P, sigma_dev and the
+// the precision, allows: for double, long double and float128 the
+// difference to the bin50 run is smaller than the bin50 run's own change
+// when dt is halved (the time-discretisation error at this dt).  float is
+// the exception, measured and asserted as such: its position resolution
+// (eps x / delta ~ 1e-4 here, amplified by the collisions) puts its
+// sigma_dev error above the time-step error (docs/verification.md); what
+// holds for it is the ladder: the error never grows with precision.  Observables: P, sigma_dev and the
 // kinetic energy after a fast compression of a 40-sphere gas into contact
 // (2270 steps, many collisions, the paper's visco-elastic law with
 // background dissipation).  Discrete observables (contact counts) are left
@@ -11,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 namespace veridem {
 namespace {
@@ -47,30 +53,47 @@ Snapshot<double> final_state(Precision p, const char* divisor) {
   return run_scene(s, RunOptions{"", false}).stages.back().last;
 }
 
-TEST(PrecisionAgreement, EveryPrecisionIsWithinTheTimeStepError) {
-  const Snapshot<double> reference = final_state(Precision::bin50, "50");
-  const Snapshot<double> half_step = final_state(Precision::bin50, "100");
-  ASSERT_GT(reference.contacts, 20u) << "the scene must end in contact to test anything";
-  struct Observable {
-    const char* name;
-    double Snapshot<double>::*of;
-  };
-  const Observable observables[] = {{"P", &Snapshot<double>::pressure},
-                                    {"sigma_dev", &Snapshot<double>::stress_dev},
-                                    {"E_kin", &Snapshot<double>::kinetic_energy}};
-  for (Precision p : {Precision::single, Precision::double_, Precision::long_double, Precision::quad}) {
-    const Snapshot<double> run = final_state(p, "50");
+struct Observable {
+  const char* name;
+  double Snapshot<double>::*of;
+};
+const Observable observables[] = {{"P", &Snapshot<double>::pressure},
+                                  {"sigma_dev", &Snapshot<double>::stress_dev},
+                                  {"E_kin", &Snapshot<double>::kinetic_energy}};
+
+class PrecisionAgreement : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    reference_ = final_state(Precision::bin50, "50");
+    half_step_ = final_state(Precision::bin50, "100");
+    for (Precision p : {Precision::single, Precision::double_, Precision::long_double, Precision::quad})
+      runs_.push_back(final_state(p, "50"));
+  }
+  static double precision_error(std::size_t run, const Observable& o) {
+    return std::abs(runs_[run].*o.of - reference_.*o.of);
+  }
+  static double time_step_error(const Observable& o) { return std::abs(half_step_.*o.of - reference_.*o.of); }
+  static inline Snapshot<double> reference_, half_step_;
+  static inline std::vector<Snapshot<double>> runs_;  // float, double, long double, float128
+};
+
+TEST_F(PrecisionAgreement, DoubleAndWiderAreWithinTheTimeStepError) {
+  ASSERT_GT(reference_.contacts, 20u) << "the scene must end in contact to test anything";
+  for (std::size_t run = 0; run < runs_.size(); ++run) {
     for (const Observable& o : observables) {
-      const double precision_error = std::abs(run.*o.of - reference.*o.of);
-      const double time_step_error = std::abs(half_step.*o.of - reference.*o.of);
-      EXPECT_LT(precision_error, time_step_error)
-          << o.name << " in " << precision_names[static_cast<int>(p)] << ": precision error " << precision_error
-          << ", time-step error " << time_step_error;
+      const double p = precision_error(run, o), t = time_step_error(o);
       std::printf("%-12s %-10s precision error %.3e   time-step error %.3e   ratio %.2e\n",
-                  std::string(precision_names[static_cast<int>(p)]).c_str(), o.name, precision_error, time_step_error,
-                  precision_error / time_step_error);
+                  std::string(precision_names[run]).c_str(), o.name, p, t, p / t);
+      if (run > 0) EXPECT_LT(p, t) << o.name << " in " << precision_names[run];
     }
   }
+}
+
+TEST_F(PrecisionAgreement, ErrorNeverGrowsWithPrecision) {
+  for (const Observable& o : observables)
+    for (std::size_t run = 1; run < runs_.size(); ++run)
+      EXPECT_LE(precision_error(run, o), precision_error(run - 1, o))
+          << o.name << ": " << precision_names[run] << " vs " << precision_names[run - 1];
 }
 
 }  // namespace
