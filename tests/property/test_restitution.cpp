@@ -14,6 +14,7 @@
 //   error eps_T x / delta_max; over the N steps of a contact these add like
 //   a random walk: F_T = sqrt(N) eps_T x / delta_max.
 // The bound is checked at a finest N, 4 to 16 times finer.
+#include "reference/collision_closed_form.hpp"
 #include "reference/two_body_collision.hpp"
 #include "support/precisions.hpp"
 #include "veridem/protocol/collide.hpp"
@@ -99,6 +100,25 @@ RC_GTEST_PROP(Restitution, ConvergesInLongDouble, ()) { check_convergence<long d
 RC_GTEST_PROP(Restitution, ConvergesInFloat, ()) { check_convergence<float>(*cases(), 400); }
 RC_GTEST_PROP(Restitution, ConvergesInFloat128, ()) { check_convergence<float128>(*cases(), 400); }
 RC_GTEST_PROP(Restitution, ConvergesInBin50, ()) { check_convergence<bin50>(*cases(), 200); }
+
+// The time step is t_c / N with t_c the closed form of reference/ for this
+// pair: to 16 eps_T (masses, reduced mass, a square root, pi and two
+// divisions, each rounded once).  Catches a wrong mass or a double-rounded
+// constant in an extended-precision path.
+template <class T> class TimeStep : public ::testing::Test {};
+TYPED_TEST_SUITE(TimeStep, testing::AllPrecisions, testing::PrecisionName);
+
+TYPED_TEST(TimeStep, IsTheClosedFormContactTimeOverN) {
+  using T = TypeParam;
+  CollideInput in;
+  in.precision = PrecisionOf<T>::value;
+  in.dt_divisor = "50";
+  const CollideResult r = collide_in<T>(in);
+  const bin50 m_red = r.m1 * r.m2 / (r.m1 + r.m2);
+  const bin50 t_c = reference::underdamped_contact_time_overlap(m_red, r.k, r.gamma);
+  using std::abs;
+  EXPECT_LE(abs(r.time_step * 50 / t_c - 1), 16 * bin50(eps<T>())) << to_decimal(r.time_step);
+}
 
 // The paper's pair (two smallest spheres, k = 1e8, gamma = 1, rho = 2000, no
 // background): e = 0.804 and t_c = 0.2279 us to the paper's digits, at the

@@ -2,8 +2,10 @@ add_executable(unit_tests
   test_partition.cpp
   test_scene_errors.cpp
   test_exact_storage.cpp
-  test_registry.cpp)
+  test_registry.cpp
+  test_tensor_invariants.cpp
+  test_box_deformation.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(unit_tests PRIVATE veridem_core rapidcheck_gtest rapidcheck GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
 
 gtest_discover_tests(unit_tests PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")

@@ -28,7 +28,7 @@ struct CollideResult {
   double e, t_c, t_start, max_overlap, dt;
   std::size_t steps;
   // The simulated problem, exactly.
-  bin50 r1, r2, m1, m2, k, gamma, gamma_b, gap, v1, v2;
+  bin50 r1, r2, m1, m2, k, gamma, gamma_b, gap, v1, v2, time_step;
 };
 
 // Throws std::invalid_argument naming the bad option.

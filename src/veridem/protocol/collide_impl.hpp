@@ -59,6 +59,14 @@ template <class T> CollideResult collide_in(const CollideInput& in) {
   c.dt = t_c / divisor;
   if (!(c.dt < verlet_stability_limit(m_red, k)))
     throw std::invalid_argument("--dt-frac " + in.dt_divisor + " gives a time step above the stability limit 2/omega0; use a larger divisor");
+  // A step must move a sphere by more than the position resolution, or the
+  // spheres never move (float at fine dt: v dt below half an ulp of x).
+  using std::abs;
+  const T resolution = eps<T>() * 4 * (c.r1 + c.r2);  // ulp of a coordinate below the box edge
+  if (!(abs(v0) * c.dt / 2 > resolution))
+    throw std::invalid_argument("in " + std::string(precision_name<T>()) + " a step moves a sphere by " +
+                                to_decimal(T(v0 * c.dt / 2)) + " m, below the position resolution " +
+                                to_decimal(resolution) + " m: the spheres would not move; use a smaller --dt-frac, a larger --v0 or a wider --precision");
   // Contact begins 3/10 of a half period in: mid-step for any divisor, so
   // the onset is never aligned with the step grid.
   c.gap = v0 * half_period * 3 / 10;
@@ -79,7 +87,7 @@ template <class T> CollideResult collide_in(const CollideInput& in) {
   auto wide = [](const T& x) { return bin50(x); };
   return {double(m.e), double(m.t_c), double(m.t_start), double(m.max_overlap), double(c.dt), m.steps,
           wide(c.r1), wide(c.r2), wide(c.m1), wide(c.m2), wide(k), wide(gamma), wide(gamma_b),
-          wide(centre_distance) - wide(c.r1) - wide(c.r2), wide(c.v1), wide(c.v2)};
+          wide(centre_distance) - wide(c.r1) - wide(c.r2), wide(c.v1), wide(c.v2), wide(c.dt)};
 }
 
 }  // namespace veridem

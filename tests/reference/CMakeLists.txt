@@ -1,0 +1,12 @@
+# Self-tests of the reference module: closed forms against the general
+# solvers, energy balance, limits and finite-difference checks.
+add_executable(reference_tests
+  test_collision_closed_form.cpp
+  test_two_body_collision.cpp
+  test_modal_response.cpp
+  test_lattice_elastic_constants.cpp
+  test_affine_stiffness.cpp
+  test_isotropic_relations.cpp
+)
+target_link_libraries(reference_tests PRIVATE veridem_reference GTest::gtest_main quadmath)
+gtest_discover_tests(reference_tests)

@@ -1,0 +1,66 @@
+// The box deformation moves every particle affinely, and the overlap rate
+// a dashpot reads includes the affine flow (docs/model.md, "Box deformation").
+#include "veridem/contact/law_registry.hpp"
+#include "veridem/integrate/velocity_verlet.hpp"
+
+#include <gtest/gtest.h>
+
+namespace veridem {
+namespace {
+
+using SpringOnly = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
+
+System<double> two_spheres(double gap) {
+  System<double> s;
+  s.box.reference_edges = Vec3<double>(0.02, 0.02, 0.02);
+  s.particles.position = {Vec3<double>(0.008, 0.011, 0.012), Vec3<double>(0.010 + gap, 0.011, 0.012)};
+  s.particles.velocity = {Vec3<double>::Zero(), Vec3<double>::Zero()};
+  s.particles.radius = {1e-3, 1e-3};
+  s.particles.mass = {1e-5, 1e-5};
+  return s;
+}
+
+// With no contact and no peculiar velocity, a particle only follows the box:
+// x_d(t) = x_d(0) L_d(t) / L_d(0).  Each step multiplies by a rounded factor,
+// so after n steps the relative error is at most about 2 n eps.
+TEST(BoxDeformation, ParticlesFollowTheBoxAffinely) {
+  const System<double> start = two_spheres(1e-3);
+  Simulation<SpringOnly, double> sim(start, {{{LinearSpring::Params<double>{1e8}}}, {}}, 1e-9);
+  sim.set_strain_rate(Vec3<double>(-300, 50, 250));
+  const int steps = 2000;
+  for (int i = 0; i < steps; ++i) sim.step();
+  const Vec3<double> ratio = sim.system().box.edges().cwiseQuotient(start.box.edges());
+  for (int p = 0; p < 2; ++p)
+    for (int k = 0; k < 3; ++k) {
+      const double expected = start.particles.position[p][k] * ratio[k];
+      EXPECT_NEAR(sim.system().particles.position[p][k], expected, 2 * steps * eps<double>() * expected);
+    }
+}
+
+// Two touching spheres at rest relative to the flow: the overlap changes
+// only through the affine flow, d delta/dt = -n.(E_dot l) = -rate_x |l|.  The
+// spring is negligible (k = 1e-20), so one step's change of delta divided by
+// dt must equal the rate, up to the curvature of exp(rate t):
+// relative difference <= rate dt.
+TEST(BoxDeformation, OverlapRateIncludesTheAffineFlow) {
+  const System<double> start = two_spheres(-1e-6);  // overlap 1 um
+  const double rate = 400, dt = 1e-9;
+  Simulation<SpringOnly, double> sim(start, {{{LinearSpring::Params<double>{1e-20}}}, {}}, dt);
+  sim.set_strain_rate(Vec3<double>(rate, 0, 0));
+  auto overlap_and_rate = [&] {
+    const auto& x = sim.system().particles.position;
+    const Vec3<double> l = minimum_image(x[0], x[1], sim.system().box.edges());
+    const PairGeometry<double> g = pair_geometry(l, 2e-3);
+    const Vec3<double> at_rest = Vec3<double>::Zero();
+    return std::pair{g.overlap, overlap_rate(g, l, at_rest, at_rest,
+                                             sim.system().box.strain_rate)};
+  };
+  const auto [before, predicted] = overlap_and_rate();
+  sim.step();
+  const double measured = (overlap_and_rate().first - before) / dt;
+  EXPECT_LT(predicted, 0) << "extension along the contact opens it";
+  EXPECT_NEAR(measured, predicted, rate * dt * std::abs(predicted) + 1e-16 / dt);
+}
+
+}  // namespace
+}  // namespace veridem
