@@ -22,15 +22,20 @@ template <class T> Snapshot<double> to_double(const Snapshot<T>& s) {
           d(s.dissipation_rate), s.contacts};
 }
 
-// dt from the scene: seconds, or t_c of the two smallest spheres / divisor.
+// dt from the scene: seconds, or t_c of two of the smallest spheres / divisor
+// (the distribution's r_min, as the paper's group does; for an explicit list
+// the lightest sphere).
 template <class T> T time_step(const Scene& scene, const Particles<T>& p) {
   if (scene.time_step.seconds) return scene.time_step.seconds->as<T>();
-  const std::size_t lightest = std::min_element(p.mass.begin(), p.mass.end()) - p.mass.begin();
-  const T m_red = reduced_mass(p.mass[lightest], p.mass[lightest]);
+  T m_min = *std::min_element(p.mass.begin(), p.mass.end());
+  if (scene.particles.radius) {
+    const T r_min = 2 * scene.particles.radius->mean.as<T>() / (1 + scene.particles.radius->width_ratio.as<T>());
+    m_min = sphere_volume(r_min) * scene.particles.density.as<T>();
+  }
   const T k = scene.effect("linear_spring")->parameters.at("k").as<T>();
   const EffectSpec* dashpot = scene.effect("normal_dashpot");
   const T gamma = dashpot ? dashpot->parameters.at("gamma").as<T>() : T(0);
-  return contact_duration(m_red, k, gamma) / scene.time_step.tc_divisor->as<T>();
+  return contact_duration(reduced_mass(m_min, m_min), k, gamma) / scene.time_step.tc_divisor->as<T>();
 }
 
 template <class T> T nominal_mean_radius(const Scene& scene, const Particles<T>& p) {
