@@ -8,5 +8,9 @@ add_executable(reference_tests
   test_affine_stiffness.cpp
   test_isotropic_relations.cpp
 )
+# quadmath: the templates are also instantiated with boost float128.
 target_link_libraries(reference_tests PRIVATE veridem_reference GTest::gtest_main quadmath)
-gtest_discover_tests(reference_tests)
+if(TARGET veridem_flags)  # the project's warning and -ffp-contract=off flags
+  target_link_libraries(reference_tests PRIVATE veridem_flags)
+endif()
+gtest_discover_tests(reference_tests PROPERTIES LABELS default)

@@ -1,6 +1,7 @@
 // Unit tests of the closed-form modal machinery behind the two-body solver
 // (detail/characteristic_cubic.hpp, detail/modal_response.hpp).
 #include "reference/detail/characteristic_cubic.hpp"
+#include "reference/detail/linear_system3.hpp"
 #include "reference/detail/modal_response.hpp"
 
 #include "test_support.hpp"
@@ -49,6 +50,23 @@ TEST(CharacteristicCubic, FactorisationReproducesCoefficients) {
   const FactoredCubic f = factor_characteristic_cubic(Real(7), Real(11), Real(5));
   EXPECT_TRUE(near(f.lambda0, Real(-5), 64 * kEps * 5));
   EXPECT_TRUE(near(f.D, Real(0), 64 * kEps * 25));
+}
+
+// The characteristic coefficients of the contact matrix (C1) of
+// two_body_collision.hpp equal the closed forms quoted there:
+//   a2 = (gamma+gamma_b)(1/m1+1/m2), a1 = k/m_red + gamma_b(gamma_b+2 gamma)/(m1 m2),
+//   a0 = 2 k gamma_b/(m1 m2).
+TEST(CharacteristicCubic, ContactMatrixCoefficients) {
+  const Real m1("1.3e-6"), m2("2.9e-5"), k("1e8"), g("0.7"), gb("0.2");
+  const detail::Mat3 A{{{Real(0), Real(1), Real(-1)},
+                        {-k / m1, -(g + gb) / m1, g / m1},
+                        {k / m2, g / m2, -(g + gb) / m2}}};
+  const auto c = detail::characteristic_coefficients(A);
+  const Real m_red = m1 * m2 / (m1 + m2);
+  EXPECT_TRUE(near_rel(c.a2, (g + gb) * (1 / m1 + 1 / m2), 64 * kEps));
+  // a1 and a0 are differences of products ~ (gamma/m)^2 and k gamma/m^2: rounding relative to those.
+  EXPECT_TRUE(near(c.a1, k / m_red + gb * (gb + 2 * g) / (m1 * m2), 64 * kEps * (k / m_red + (g + gb) * (g + gb) / (m1 * m2))));
+  EXPECT_TRUE(near(c.a0, 2 * k * gb / (m1 * m2), 64 * kEps * k * (g + gb) / (m1 * m1)));
 }
 
 TEST(CharacteristicCubic, RejectsTripleRoot) {
@@ -136,23 +154,32 @@ TEST(ScalarResponse, IntegralMatchesQuadrature) {
   }
 }
 
-// The series branch of the pair basis (|D t^2| <= 1) joins the closed forms.
+// The series branch of the damped pair basis (|D t^2| <= 1) joins the closed
+// forms, and e^{-sigma t} is applied without overflow for large t.
 TEST(ScalarResponse, PairBasisSeriesMatchesClosedForms) {
   for (const Real& D : {Real(4), Real(-4)}) {
     const Real t_in = Real(1) / 2 * (1 - Real("1e-30")), t_out = Real(1) / 2 * (1 + Real("1e-30"));
     Real c_in, s_in, c_out, s_out;
-    detail::pair_basis(D, t_in, c_in, s_in);
-    detail::pair_basis(D, t_out, c_out, s_out);
+    detail::damped_pair_basis(Real(0), D, t_in, c_in, s_in);
+    detail::damped_pair_basis(Real(0), D, t_out, c_out, s_out);
     // C, S change by O(1e-30) across the 2e-30 step; well below that is rounding.
     EXPECT_TRUE(near(c_in, c_out, Real("1e-29")));
     EXPECT_TRUE(near(s_in, s_out, Real("1e-29")));
     Real c, s;
-    detail::pair_basis(D, Real("0.3"), c, s);
+    detail::damped_pair_basis(Real(0), D, Real("0.3"), c, s);
     const Real expected_c = D > 0 ? Real(cosh(Real("0.6"))) : Real(cos(Real("0.6")));
     const Real expected_s = D > 0 ? Real(sinh(Real("0.6")) / 2) : Real(sin(Real("0.6")) / 2);
     EXPECT_TRUE(near(c, expected_c, 16 * kEps));
     EXPECT_TRUE(near(s, expected_s, 16 * kEps));
   }
+  // e^{-3t} cosh(2t) at t = 1e9 is e^{-1e9}/2 (plus e^{-5e9}/2, which
+  // underflows): within Real's exponent range (|ln| < 1.49e9), although
+  // cosh(2e9) alone would overflow. Both sides take exp of the same exact
+  // argument: a few eps.
+  Real c, s;
+  detail::damped_pair_basis(Real(3), Real(4), Real("1e9"), c, s);
+  EXPECT_GT(c, Real(0));
+  EXPECT_TRUE(near_rel(c, exp(-Real("1e9")) / 2, 16 * kEps));
 }
 
 }  // namespace

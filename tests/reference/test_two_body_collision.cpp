@@ -41,6 +41,30 @@ Real kinetic_energy(const CollisionSetup& s, const TwoBodyState& st) {
   return (s.m1 * st.v1 * st.v1 + s.m2 * st.v2 * st.v2) / 2;
 }
 
+// physics-facts §1: equal pairs, k = 1e8, gamma = 1, rho = 2000, no gamma_b, by
+// the general solver (the table has six significant digits: half a unit of the last).
+TEST(TwoBodyCollision, ReproducesTableOfPhysicsFacts) {
+  struct Row {
+    const char* radius;
+    double tc_overlap_us, e_overlap, tc_force_us, e_force;
+  };
+  const Row rows[] = {{"0.5e-3", 0.227871, 0.804447, 0.217839, 0.812190},
+                      {"1.0e-3", 0.643167, 0.926101, 0.633163, 0.927207},
+                      {"1.5e-3", 1.181325, 0.959080, 1.171324, 0.959419}};
+  const Real micro("1e-6"), half_unit("0.5e-6");
+  for (const auto& row : rows) {
+    const Real r(row.radius);
+    const auto overlap = TwoBodyCollision(sphere_pair(r, r, kRho, kK, Real(1), Real(0), ContactEnd::overlap))
+                             .result(TwoBodyCollision::Work::skip);
+    const auto force = TwoBodyCollision(sphere_pair(r, r, kRho, kK, Real(1), Real(0), ContactEnd::force))
+                           .result(TwoBodyCollision::Work::skip);
+    EXPECT_TRUE(near(overlap.t_c / micro, Real(row.tc_overlap_us), half_unit));
+    EXPECT_TRUE(near(overlap.e, Real(row.e_overlap), half_unit));
+    EXPECT_TRUE(near(force.t_c / micro, Real(row.tc_force_us), half_unit));
+    EXPECT_TRUE(near(force.e, Real(row.e_force), half_unit));
+  }
+}
+
 // gamma_b = 0, any mass ratio: the general solver reproduces t_c, e, t_max and
 // delta_max of the closed forms in all damping regimes.
 TEST(TwoBodyCollision, MatchesClosedFormsWithoutBackgroundDamping) {
@@ -56,7 +80,7 @@ TEST(TwoBodyCollision, MatchesClosedFormsWithoutBackgroundDamping) {
                      (end == ContactEnd::overlap ? ", overlap end" : ", force end"));
         const Real m_red = reduced_mass(s);
         const Real v0 = s.v1 - s.v2;
-        const CollisionResult r = collide(s);
+        const CollisionResult r = TwoBodyCollision(s).result(TwoBodyCollision::Work::skip);
         const Real t_c = end == ContactEnd::overlap ? underdamped_contact_time_overlap(m_red, s.k, s.gamma)
                                                     : contact_time_force(m_red, s.k, s.gamma);
         const Real e = restitution(m_red, s.k, s.gamma, end);
@@ -99,7 +123,7 @@ TEST(TwoBodyCollision, EqualMassesWithBackgroundMatchDerivedClosedForm) {
       CollisionSetup s = damped_pair(m, m, c.eta_over_w0, Real(0), end);
       s.gamma_b = c.gamma_b_over_gamma * s.gamma;
       SCOPED_TRACE("eta/w0 = " + str(c.eta_over_w0) + ", gamma_b/gamma = " + str(c.gamma_b_over_gamma));
-      const CollisionResult r = collide(s);
+      const CollisionResult r = TwoBodyCollision(s).result(TwoBodyCollision::Work::skip);
       const auto p = equal_mass_collision_with_background(m, s.k, s.gamma, s.gamma_b, end);
       if (p.t_c == kInf) {
         EXPECT_EQ(r.t_c, kInf);
@@ -129,11 +153,12 @@ TEST(TwoBodyCollision, NaiveBackgroundSubstitutionFailsForForceEnd) {
 }
 
 // KE(0) = KE(end) + k delta_end^2/2 + W_dashpot + W_background, where the works
-// are quadratures of the trajectory (relative tolerance 1e-46 each) and KE(end)
-// comes from the end state (relative error <~ event_tol). Covers unequal masses,
-// background damping, a gap, both ends, overdamping and a never-ending contact
-// (then KE(end) is the t -> inf limit: the centre-of-mass energy P^2/(2M) if
-// gamma_b = 0, else 0).
+// are quadratures of the trajectory (to ~1e-46 of their totals, <= KE(0)) and
+// KE(end) comes from the end state, shifted by the error of t_c (<~ event_tol
+// relative) and carrying ~100 eps rounding. Covers unequal masses, background
+// damping, a gap, both ends, overdamping and never-ending contacts (then KE(end)
+// is the t -> inf limit: the centre-of-mass energy P^2/(2M) if gamma_b = 0,
+// else 0, exactly).
 TEST(TwoBodyCollision, EnergyBalanceHolds) {
   const Real m1 = mass_of_sphere(kSmall, kRho), m2 = mass_of_sphere(kLarge, kRho);
   std::vector<CollisionSetup> setups;
@@ -162,9 +187,12 @@ TEST(TwoBodyCollision, EnergyBalanceHolds) {
     } else {
       ke_end = kinetic_energy(s, r.at_end);
     }
-    if (&s == &setups.back()) EXPECT_EQ(r.t_c, kInf);
+    if (&s == &setups.back()) {
+      EXPECT_EQ(r.t_c, kInf);
+    }
     const Real balance = ke0 - ke_end - r.elastic_energy_at_end - r.dissipated_dashpot - r.dissipated_background;
-    EXPECT_TRUE(near(balance, Real(0), ke0 * (Real("1e-45") + 2 * event_tol(r.e))));
+    const Real end_state_tol = (r.t_c == kInf) ? Real(0) : Real(2 * event_tol(r.e));
+    EXPECT_TRUE(near(balance, Real(0), ke0 * (Real("1e-45") + 1000 * kEps + end_state_tol)));
     EXPECT_GT(r.dissipated_dashpot, Real(0));
   }
 }
