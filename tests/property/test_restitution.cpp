@@ -3,17 +3,27 @@
 // shrinks, for any radius pair, damping, background dissipation and contact
 // end, in every precision.
 //
-// Error model (docs/verification.md, "Restitution"):
-//   |e(N) - e_exact| <= C / N + F_T,   dt = t_c / N,
-// - first order in dt: the dashpot force jumps when a contact starts and
-//   ends inside a step; C depends on where in the step the jump falls, so it
-//   is estimated as the worst of the two coarsest runs, C = max(N err(N)) over
-//   N in {N0, 2 N0} (two different alignments);
+// What is asserted (docs/verification.md, "Restitution"): at N = 200 and
+// at N = 1600 (dt = t_c / N) the errors stay below an a-priori bound that
+// shrinks with dt:
+//   |e/e_exact - 1| <= B_jump + B_lag + B_spring + F_T,   |t_c/t_c_exact - 1| <= 2/N + F_T
+// - B_jump = gamma dt / m_red (1 + 1/e): the dashpot force jumps on when
+//   the contact starts and off when it ends, inside a step; at each jump at
+//   most one step's dashpot impulse gamma u dt lands on the wrong side
+//   (u = approach speed at the start, e u at the end), relative to the
+//   outgoing relative momentum m_red e u;
+// - B_lag = gamma_b dt / m_light: the background force sees the half-step
+//   velocity, a lag of dt/2 in a velocity that relaxes at rate gamma_b/m;
+// - B_spring = (pi/N)^2 = (omega0 dt)^2: the second-order phase error of the
+//   Verlet oscillator;
+// - 2/N for t_c: the two crossing times are interpolated linearly across a
+//   step in which the force has a kink, each to within dt;
 // - F_T, the round-off floor: an overlap delta is the difference of
 //   positions of size x = 2 (r1 + r2), so each force carries a relative
-//   error eps_T x / delta_max; over the N steps of a contact these add like
-//   a random walk: F_T = sqrt(N) eps_T x / delta_max.
-// The bound is checked at a finest N, 4 to 16 times finer.
+//   error eps_T x / delta_max; over the N steps of a contact these add like a
+//   random walk: F_T = sqrt(N) eps_T x / delta_max.
+// The bound is first order in dt, so a bug that breaks convergence, or any
+// O(1) error, fails it; the paper's pair is checked much more tightly below.
 #include "reference/collision_closed_form.hpp"
 #include "reference/two_body_collision.hpp"
 #include "support/precisions.hpp"
@@ -40,7 +50,7 @@ std::string describe(const Case& c) {
 void showValue(const Case& c, std::ostream& os) { os << describe(c); }
 
 struct Measured {
-  double e_error, t_c_error, relative_floor;
+  double e_error, t_c_error, relative_floor, e_bound, t_c_bound;
 };
 
 // v0 = 10 m/s: the largest overlap is about 1e-3 of the smaller radius, as in
@@ -59,27 +69,23 @@ template <class T> Measured measure(const Case& c, int divisor) {
   const reference::CollisionResult x = reference::collide(s);
   const double position = double(2 * (r.r1 + r.r2));
   const double floor = std::sqrt(double(divisor)) * double(eps<T>()) * position / double(x.max_overlap);
-  return {std::abs(r.e / double(x.e) - 1), std::abs(r.t_c / double(x.t_c) - 1), floor};
+  const double dt = double(r.time_step), m_red = double(r.m1 * r.m2 / (r.m1 + r.m2));
+  const double m_light = double(r.m1 < r.m2 ? r.m1 : r.m2), e = double(x.e);
+  const double jump = double(r.gamma) * dt / m_red * (1 + 1 / e);
+  const double lag = double(r.gamma_b) * dt / m_light;
+  const double spring = std::pow(pi<double>() / divisor, 2);
+  return {std::abs(r.e / e - 1), std::abs(r.t_c / double(x.t_c) - 1), floor, jump + lag + spring + floor,
+          2.0 / divisor + floor};
 }
 
-template <class T> void check_convergence(const Case& c, int finest) {
-  std::vector<int> divisors{50, 53, 57, 61, 67};
-  std::vector<Measured> m;
-  double e_constant = 0, t_constant = 0;
+template <class T> void check_convergence(const Case& c, std::initializer_list<int> divisors = {200, 1600}) {
   for (int n : divisors) {
-    m.push_back(measure<T>(c, n));
-    e_constant = std::max(e_constant, n * m.back().e_error);
-    t_constant = std::max(t_constant, n * m.back().t_c_error);
+    const Measured m = measure<T>(c, n);
+    RC_LOG() << describe(c) << " in " << precision_name<T>() << " N=" << n << ": e error " << m.e_error << " (bound "
+             << m.e_bound << "), t_c error " << m.t_c_error << " (bound " << m.t_c_bound << ")\n";
+    RC_ASSERT(m.e_error <= m.e_bound);
+    RC_ASSERT(m.t_c_error <= m.t_c_bound);
   }
-  divisors.push_back(finest);
-  m.push_back(measure<T>(c, finest));
-  const Measured& f = m.back();
-  RC_LOG() << describe(c) << " in " << precision_name<T>() << "\n";
-  for (std::size_t i = 0; i < divisors.size(); ++i)
-    RC_LOG() << "  N=" << divisors[i] << " e error " << m[i].e_error << " t_c error " << m[i].t_c_error
-             << " floor " << m[i].relative_floor << "\n";
-  RC_ASSERT(f.e_error <= e_constant / finest + f.relative_floor);
-  RC_ASSERT(f.t_c_error <= t_constant / finest + f.relative_floor);
 }
 
 // Random pairs and parameters, built from integers (radii 0.5 .. 1.5 mm in
@@ -95,11 +101,14 @@ rc::Gen<Case> cases() {
       rc::gen::arbitrary<bool>());
 }
 
-RC_GTEST_PROP(Restitution, ConvergesInDouble, ()) { check_convergence<double>(*cases(), 800); }
-RC_GTEST_PROP(Restitution, ConvergesInLongDouble, ()) { check_convergence<long double>(*cases(), 800); }
-RC_GTEST_PROP(Restitution, ConvergesInFloat, ()) { check_convergence<float>(*cases(), 400); }
-RC_GTEST_PROP(Restitution, ConvergesInFloat128, ()) { check_convergence<float128>(*cases(), 400); }
-RC_GTEST_PROP(Restitution, ConvergesInBin50, ()) { check_convergence<bin50>(*cases(), 200); }
+RC_GTEST_PROP(Restitution, ConvergesInDouble, ()) { check_convergence<double>(*cases()); }
+RC_GTEST_PROP(Restitution, ConvergesInLongDouble, ()) { check_convergence<long double>(*cases()); }
+// float only up to N = 400: a step then still moves a sphere by ~20 ulp of
+// its coordinate; at N = 1600 the rounding of each step's displacement
+// (a few ulp) is no longer a random walk and t_c drifts by ~1 %.
+RC_GTEST_PROP(Restitution, ConvergesInFloat, ()) { check_convergence<float>(*cases(), {100, 400}); }
+RC_GTEST_PROP(Restitution, ConvergesInFloat128, ()) { check_convergence<float128>(*cases()); }
+RC_GTEST_PROP(Restitution, ConvergesInBin50, ()) { check_convergence<bin50>(*cases()); }
 
 // The time step is t_c / N with t_c the closed form of reference/ for this
 // pair: to 16 eps_T (masses, reduced mass, a square root, pi and two
