@@ -4,4 +4,5 @@
 add_subdirectory(reference)
 add_subdirectory(unit)
 add_subdirectory(property)
+add_subdirectory(physics)
 add_subdirectory(cli)

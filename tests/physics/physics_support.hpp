@@ -7,7 +7,7 @@
 // no fixed dt resolves it): a face-centred cubic lattice of spheres with
 // nearest-neighbour distance d = 2 mm, radii d/2 (1 + o + eta (2u - 1)),
 // centres jittered by up to j d per component, random velocities.
-//   * With small jitter and speed (persistent = true) every one of the 6N
+//   * With small jitter and speed (persistent_fcc_recipes) every one of the 6N
 //     nearest-neighbour contacts stays closed for the whole run and no other
 //     pair touches (next neighbours sit at sqrt(2) d, far outside reach): the
 //     force is then a smooth function of the positions, the setting in which
@@ -17,10 +17,10 @@
 //     has no shear rigidity, and the compressed springs' negative transverse
 //     stiffness -k delta/|l| makes it buckle.  FCC is stable: C44 > 0 for
 //     small overlaps, physics-facts section 3.)
-//   * With larger jitter and speed (persistent = false) contacts open and
+//   * With larger jitter and speed (colliding_fcc_recipes) contacts open and
 //     close: a dense granular packing with collisions.
 // Time scale: on each particle at most Z = 12 contacts act, each with a
-// Hessian block k n n^T + (k delta/|l|)(I - n n^T) of norm <= k (delta < |l|),
+// Hessian block k n n^T - (k delta/|l|)(I - n n^T) of norm <= k (delta < |l|),
 // so by Gershgorin the largest angular frequency of the linearised system
 // obeys omega_max^2 <= 2 Z k / m_min.  Steps are chosen per period
 // 2 pi / omega_bound of that bound.
@@ -38,6 +38,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+#include <map>
 #include <cstdint>
 #include <random>
 #include <sstream>
@@ -83,29 +85,30 @@ inline void showValue(const FccRecipe& r, std::ostream& os) {
 }
 
 // Persistent networks (see the header comment): overlap o = 1.0 .. 3.0 % of
-// d, radius spread eta in {0, o/8}, jitter in {0, o/20}, speed 0 .. 0.2 of
+// d, radius spread eta in {0, o/8}, jitter in {0, o/20}, speed 0.05 .. 0.2 of
 // the overlap's own oscillation.  The initial overlaps are then at least
 // o (1 - 2/8 - 2 sqrt(3)/20) > 0.4 o, and the motion changes them by a
 // fraction of that.
-inline rc::Gen<FccRecipe> persistent_fcc_recipes() {
+inline rc::Gen<FccRecipe> persistent_fcc_recipes(int max_cells = 3) {
   return rc::gen::apply(
       [](int cx, int cy, int cz, int o, int eta_eighths, int j_twentieths, int s, std::uint64_t seed) {
         return FccRecipe{{cx, cy, cz}, o, o * eta_eighths / 8, o * j_twentieths / 20, s, seed};
       },
-      rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(10, 31),
-      rc::gen::inRange(0, 2), rc::gen::inRange(0, 2), rc::gen::inRange(0, 201), rc::gen::arbitrary<std::uint64_t>());
+      rc::gen::inRange(2, max_cells + 1), rc::gen::inRange(2, max_cells + 1), rc::gen::inRange(2, max_cells + 1),
+      rc::gen::inRange(10, 31), rc::gen::inRange(0, 2), rc::gen::inRange(0, 2), rc::gen::inRange(50, 201), rc::gen::arbitrary<std::uint64_t>());
 }
 
 // Colliding packings: overlap 0 .. 1 %, spread 0 .. 1 %, jitter 1 .. 5 %,
 // speed 0.5 .. 2: contacts open and close all the time, but the total
 // energy keeps every overlap below sqrt(2 E / k), a few % of d, so no two
 // centres come close (the transverse stiffness stays below k).
-inline rc::Gen<FccRecipe> colliding_fcc_recipes() {
+inline rc::Gen<FccRecipe> colliding_fcc_recipes(int max_cells = 3) {
   return rc::gen::apply(
       [](int cx, int cy, int cz, int o, int eta, int j, int s, std::uint64_t seed) {
         return FccRecipe{{cx, cy, cz}, o, eta, j, s, seed};
       },
-      rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(0, 11),
+      rc::gen::inRange(2, max_cells + 1), rc::gen::inRange(2, max_cells + 1), rc::gen::inRange(2, max_cells + 1),
+      rc::gen::inRange(0, 11),
       rc::gen::inRange(0, 11), rc::gen::inRange(10, 51), rc::gen::inRange(500, 2001),
       rc::gen::arbitrary<std::uint64_t>());
 }
@@ -164,11 +167,32 @@ template <class T> Vec3<bin50> exact_sum(const std::vector<Vec3<T>>& v) {
 
 template <class T> double max_abs(const Mat3<T>& m) { return double(m.cwiseAbs().maxCoeff()); }
 
-// Number of contacts (pairs with delta > 0) by brute force.
-template <class T> std::size_t brute_force_contacts(const System<T>& s) {
-  std::size_t n = 0;
-  for_each_overlapping_pair_all_pairs(s, [&](std::size_t, std::size_t, const Vec3<T>&) { ++n; });
-  return n;
-}
+// Measured numbers (observed orders, margins) for the report: the range of
+// each named quantity over all cases run, printed when the program exits.
+class Measurements {
+ public:
+  static void record(const std::string& name, double value) {
+    auto& r = instance().ranges_[name];
+    if (r.count++ == 0) r.low = r.high = value;
+    r.low = std::min(r.low, value), r.high = std::max(r.high, value);
+    r.sum += value;
+  }
+  ~Measurements() {
+    for (const auto& [name, r] : ranges_)
+      std::printf("[measured] %s: %.4g .. %.4g (mean %.4g) over %ld cases\n", name.c_str(), r.low, r.high,
+                  r.sum / double(r.count), r.count);
+  }
+
+ private:
+  struct Range {
+    double low = 0, high = 0, sum = 0;
+    long count = 0;
+  };
+  static Measurements& instance() {
+    static Measurements m;
+    return m;
+  }
+  std::map<std::string, Range> ranges_;
+};
 
 }  // namespace veridem::physics

@@ -1,168 +1,424 @@
+// Energy conservation and energy balance of the velocity-Verlet run.
+//
+// E = E_kin + E_el (observables/snapshot.hpp), sampled after every whole
+// step; h is the time step; P = 2 pi / omega_bound is the period of the
+// Gershgorin bound on the fastest mode (physics_support.hpp), and h = P / N.
+// Packings: jittered FCC (physics_support.hpp), "persistent" (the contact
+// network never changes, so the force is smooth along the trajectory; every
+// test checks the contact count stays 6 N) or "colliding" (contacts open
+// and close all the time).
+//
+// Error model, and what each test asserts:
+//  * Conservative spring, smooth force: velocity Verlet is symplectic and
+//    second order; E_n - E_0 = h^2 e2(t_n) + O(h^4), a bounded oscillation
+//    (backward error analysis: the modified energy H + O(h^2) is conserved
+//    with no secular term).  -> observed order 2 when h is halved, no drift.
+//    Sharper: E + h^2 H2 (ShadowEnergy below) is conserved to O(h^4).
+//  * Contacts opening and closing: the spring force k delta is continuous
+//    but its derivative jumps at delta = 0, so the modified energy jumps by
+//    O(h^2) (a phase-dependent amount, derived below) at each event: still
+//    O(h^2) over a fixed time, with a phase-dependent constant. -> after
+//    removing the derived jumps, the residual is O(h^3).
+//  * Dissipation on a smooth (persistent) network: the dashpot and the
+//    background force see the half-step velocity v(t - h/2) (LAMMPS
+//    convention, docs/model.md).  To first order that is the force at v(t)
+//    plus gamma (h/2) dv/dt, so the balance E_n - E_0 + W_n (W the trapezoid
+//    integral of the dissipation rate D) is only FIRST order, with the
+//    leading term (h/4) (D_n - D_0): for the background force on particle p,
+//    (gamma_b h / 2) a . v = d/dt [(gamma_b h / 4) |v|^2]; for a dashpot,
+//    (gamma h / 2) delta'' delta' = d/dt [(gamma h / 4) delta'^2].  Measured:
+//    the raw residual's observed order tends to 1 (1.04 at N = 160), and the
+//    corrected residual R_c = E_n - E_0 + W_n - (h/4)(D_n - D_0) has order 2.
+//    -> R_c has observed order 2.
+//  * Dissipation with contacts opening and closing: the dashpot force
+//    gamma delta' jumps at contact start and end (delta' != 0 there); a jump
+//    inside a step gives an O(h) impulse error (theta - 1/2) h [F], and the
+//    trapezoid rule an O(h) error in W.  -> R_c at least first order over
+//    an 8-fold refinement (second order with background dissipation alone).
+//  * Monotonic decay: E sampled at whole steps is not monotone; it can rise
+//    by the O(h^2) Verlet oscillation when the dissipation is weak compared
+//    to it (measured: rises up to 3e-6 E_0 with gamma_b = 0.1 kg/s alone at
+//    N = 10; none with the paper's dashpot at N >= 20).  -> asserted: the
+//    dissipation rate is >= 0 at every sample (exactly, also in floating
+//    point: sums of gamma delta'^2, gamma_b |v|^2, and for the force-end
+//    clamp -k delta delta' with delta' < 0), and no step raises E by more
+//    than the amplitude of E's oscillation in the same run without
+//    dissipation (measured: the largest rise is 0.085 of that amplitude).
+// Round-off floor of a relative energy error (each order test checks the
+// finer error is 1000 times above it, 100 times for the O(h^4) and O(h^3)
+// residuals, so the order is measurable): an
+// overlap delta = r_i + r_j - |l| carries an absolute error ~ 2 eps |l|, so
+// E_el carries 2 eps sum_c f_c |l_c| = 2 eps V tr(sigma); over n steps such
+// errors enter the trajectory like a random walk: floor = 4 sqrt(n) eps V
+// tr(sigma) / E_0.  It is ~1e-12 in double here, far below the h errors.
 #include "physics/physics_support.hpp"
+#include "physics/shadow_energy.hpp"
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
+
+#include <cmath>
 #include <cstdio>
-#include <chrono>
+#include <optional>
+#include <sstream>
+#include <type_traits>
 
 namespace veridem::physics {
 namespace {
 
 template <class T> struct Trace {
-  std::vector<T> E, D, Ekin;
-  std::size_t contacts_min = 1u << 30, contacts_max = 0;
+  std::vector<T> E, D;                  // after every whole step (index 0: the initial state)
+  std::size_t contacts_min = SIZE_MAX, contacts_max = 0;
+  double dissipation_min = 0;           // min D over the run (must be >= 0)
+  double virial_max = 0;                // max |V tr sigma| = max sum_c |f l|
+  // Spring only: max_n |S_n - S_0 - sum of predicted crossing jumps| / E_0,
+  // S = E + h^2 H2 (the shadow-energy correction; see ShadowEnergy).
+  double shadow_residual = 0;
 };
 
 template <class M, class T>
-Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const T& dt, long steps) {
-  Simulation<M, T> sim(s0, p, dt);
+Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const T& h, long steps) {
+  Simulation<M, T> sim(s0, p, h);
   Trace<T> tr;
+  tr.E.reserve(steps + 1), tr.D.reserve(steps + 1);
+  constexpr bool spring = std::is_same_v<M, Spring>;
+  std::optional<ShadowEnergy<T>> shadow;
+  if constexpr (spring) shadow.emplace(sim);
   for (long n = 0; n <= steps; ++n) {
     if (n) sim.step();
     const Snapshot<T> snap = snapshot(sim);
     tr.E.push_back(snap.kinetic_energy + snap.elastic_energy);
-    tr.Ekin.push_back(snap.kinetic_energy);
+    if constexpr (spring)
+      if (n) tr.shadow_residual = std::max(tr.shadow_residual, std::abs(shadow->after_step(double(tr.E.back() - tr.E[0]))) / double(tr.E[0]));
     tr.D.push_back(snap.dissipation_rate);
     tr.contacts_min = std::min(tr.contacts_min, snap.contacts);
     tr.contacts_max = std::max(tr.contacts_max, snap.contacts);
+    tr.dissipation_min = std::min(tr.dissipation_min, double(snap.dissipation_rate));
+    tr.virial_max = std::max(tr.virial_max, std::abs(double(snap.stress.trace() * sim.system().box.volume())));
   }
   return tr;
 }
 
-template <class T> double max_rel_err(const Trace<T>& t) {
+// max_n |E_n - E_0| / E_0
+template <class T> double max_energy_error(const Trace<T>& t) {
   double m = 0;
-  for (auto& e : t.E) m = std::max(m, std::abs(double(e / t.E[0] - 1)));
+  for (const T& e : t.E) m = std::max(m, std::abs(double((e - t.E[0]) / t.E[0])));
   return m;
 }
 
-TEST(Explore, Order) {
-  for (std::uint64_t seed : {1, 2, 3}) {
-    FccRecipe r{{2, 2, 3}, 20, 2, 1, 200, seed};
-    auto s = build_fcc<double>(r);
-    double k = stiffness<double>();
-    double w = omega_bound(s, k);
-    double period = 2 * M_PI / w;
-    auto p = params<Spring>(k, 0.0, 0.0);
-    double prev = 0;
-    for (int N : {10, 20, 40, 80, 160}) {
-      auto t0 = std::chrono::steady_clock::now();
-      auto tr = run<Spring>(s, p, period / N, 20L * N);
-      double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      double e = max_rel_err(tr);
-      std::printf("seed %lu N %d contacts %zu..%zu (6N=%zu) E0 %.3e Ekin0 %.3e maxrel %.3e order %.3f  %.3fs\n", seed, N,
-                  tr.contacts_min, tr.contacts_max, 6 * s.particles.size(), double(tr.E[0]), double(tr.Ekin[0]), e,
-                  prev ? std::log2(prev / e) : 0.0, secs);
-      prev = e;
-    }
-  }
-}
+struct Balance {
+  double raw = 0;        // max_n |E_n - E_0 + W_n| / E_0
+  double corrected = 0;  // max_n |E_n - E_0 + W_n - (h/4)(D_n - D_0)| / E_0
+  double rise = 0;       // max_n (E_{n+1} - E_n), absolute [J]
+};
 
-
-template <class T> void residuals(const Trace<T>& t, double h, double& R, double& Rc, double& rise) {
-  double W = 0; R = Rc = rise = 0;
+template <class T> Balance balance(const Trace<T>& t, const T& h) {
+  Balance b;
+  T work = 0;
   for (std::size_t n = 1; n < t.E.size(); ++n) {
-    W += h * double(t.D[n - 1] + t.D[n]) / 2;
-    double r = double(t.E[n] - t.E[0]) + W;
-    double rc = r - h / 4 * double(t.D[n] - t.D[0]);
-    R = std::max(R, std::abs(r) / double(t.E[0]));
-    Rc = std::max(Rc, std::abs(rc) / double(t.E[0]));
-    rise = std::max(rise, double(t.E[n] - t.E[n - 1]) / double(t.E[0]));
+    work += h * (t.D[n - 1] + t.D[n]) / 2;  // trapezoid over every step
+    const T raw = t.E[n] - t.E[0] + work;
+    const T corrected = raw - h / 4 * (t.D[n] - t.D[0]);
+    b.raw = std::max(b.raw, std::abs(double(raw / t.E[0])));
+    b.corrected = std::max(b.corrected, std::abs(double(corrected / t.E[0])));
+    b.rise = std::max(b.rise, double(t.E[n] - t.E[n - 1]));
+  }
+  return b;
+}
+
+template <class T> double floor_of(const Trace<T>& t, long steps) {
+  return 4 * std::sqrt(double(steps)) * double(eps<T>()) * t.virial_max / double(t.E[0]);
+}
+
+template <class T> T period_of(const System<T>& s) { return 2 * pi<T>() / omega_bound(s, stiffness<T>()); }
+
+template <class T> void log_system(const System<T>& s, const std::string& effects = "linear_spring = { k = 1e8 }\n") {
+  RC_LOG() << "scene (first state; the time step of the failing run is printed above, not in the scene):\n"
+           << testing::as_scene_toml(s, effects);
+}
+
+// Observed order window: err(h) = C h^2 (1 + a (omega h)^2 + s(h)), where
+// s(h) <= (2 omega h)^2 / 8 is the relative amount by which a grid of
+// spacing h can miss the peak of an oscillation of frequency <= 2 omega (E
+// oscillates at twice the mode frequencies).  At N = 20, omega h <= 2 pi/20
+// = 0.31 for the bound frequency (the true fastest mode is slower), so for a
+// coefficient |a| <= 1 the observed order log2(err(h)/err(h/2)) lies within
+// (0.1 + 0.05)/ln 2 ~ 0.2 of 2.  Measured: |p - 2| <= 0.03.
+constexpr double order_low = 1.8, order_high = 2.2;
+
+// 1. Conservation to second order (spring only, persistent network).
+template <class T> void check_second_order(const FccRecipe& recipe, int periods) {
+  const System<T> s = build_fcc<T>(recipe);
+  const T period = period_of(s);
+  const auto p = params<Spring>(stiffness<T>(), T(0), T(0));
+  const int n = 20;
+  const Trace<T> coarse = run<Spring>(s, p, period / n, long(periods) * n);
+  const Trace<T> fine = run<Spring>(s, p, period / (2 * n), long(periods) * 2 * n);
+  const double e_coarse = max_energy_error(coarse), e_fine = max_energy_error(fine);
+  const double order = std::log2(e_coarse / e_fine);
+  RC_LOG() << precision_name<T>() << ": N = " << s.particles.size() << ", contacts " << fine.contacts_min << ".."
+           << fine.contacts_max << ", max |E - E0| / E0 = " << e_coarse << " (h), " << e_fine
+           << " (h/2), observed order " << order << ", floor " << floor_of(fine, long(periods) * 2 * n) << "\n";
+  RC_LOG() << std::hexfloat << "P = " << double(period) << " s, h = P / N\n" << std::defaultfloat;
+  log_system(s);
+  // The setting: a smooth force (no contact opened or closed) ...
+  RC_ASSERT(coarse.contacts_min == 6 * s.particles.size());
+  RC_ASSERT(coarse.contacts_max == 6 * s.particles.size());
+  RC_ASSERT(fine.contacts_min == 6 * s.particles.size());
+  RC_ASSERT(fine.contacts_max == 6 * s.particles.size());
+  // ... and a time-step error far above round-off, so the order is measurable.
+  Measurements::record("energy order, conservative, " + std::string(precision_name<T>()), order);
+  RC_ASSERT(e_fine > 1000 * floor_of(fine, long(periods) * 2 * n));
+  RC_ASSERT(order >= order_low);
+  RC_ASSERT(order <= order_high);
+  // The shadow energy S = E + h^2 H2 is conserved to O(h^4): the same window
+  // derivation, centred on 4.  Its residual must be 100 floors up (1 % noise,
+  // < 0.02 in the order), which holds in long double (floor ~1e-15) but not
+  // in double: there the residual at h/2 is ~2e-10 against a floor of ~4e-12,
+  // so the O(h^4) claim is checked in the extended precision only.
+  const double shadow_order = std::log2(coarse.shadow_residual / fine.shadow_residual);
+  RC_LOG() << "shadow residual " << coarse.shadow_residual << " (h), " << fine.shadow_residual << " (h/2), order "
+           << shadow_order << "\n";
+  Measurements::record("shadow energy order, persistent, " + std::string(precision_name<T>()), shadow_order);
+  if (!(eps<T>() < T(1) / 100000000000000000)) return;  // double: not measurable (above)
+  RC_ASSERT(fine.shadow_residual > 100 * floor_of(fine, long(periods) * 2 * n));
+  RC_ASSERT(shadow_order >= 4 - (order_high - 2));
+  RC_ASSERT(shadow_order <= 4 + (order_high - 2));
+}
+
+RC_GTEST_PROP(Energy, ConservedToSecondOrderInDouble, ()) {
+  check_second_order<double>(*persistent_fcc_recipes(), 10);
+}
+// long double: 2x2x2 cells (32 spheres) and 6 periods keep it to seconds.
+RC_GTEST_PROP(Energy, ConservedToSecondOrderInLongDouble, ()) {
+  check_second_order<long double>(*persistent_fcc_recipes(2), 6);
+}
+
+// 2. Contacts opening and closing (spring only), N = 20 against N = 160.
+// The energy error is still O(h^2), but its constant depends on where in a
+// step each contact starts and ends (the jumps J of ShadowEnergy, up to k
+// h^2 delta'^2 / 8 each): measured, N^2 err(N) varies non-monotonically by
+// up to a factor 1.8 as N goes from 20 to 320, and the observed order over
+// an 8-fold refinement ranged 1.65 .. 2.29 over the cases (a two-point
+// order window, or a bound C / N^2 from coarse N, both failed on it).  What
+// is asserted instead is the error model itself: after subtracting the
+// shadow term h^2 (H2_n - H2_0) and the predicted jump of every crossing,
+// the residual is O(h^3) (the other forces during a crossing step) plus the
+// smooth O(h^4): observed order >= 2.5 over the 8-fold refinement.  A wrong
+// jump formula or any unexplained O(h^2) effect leaves order 2; the 0.5
+// margin tolerates a factor 8^0.5 = 2.8 between the phase-dependent h^3
+// constants at the two h (measured: residual order 2.72 .. 3.33, N^3 times
+// the residual at N = 160 between 0.09 and 0.45 over the cases).
+double observed_order(double coarse, double fine, int refinement) { return std::log(coarse / fine) / std::log(double(refinement)); }
+
+RC_GTEST_PROP(Energy, CollidingPackingMatchesTheCrossingErrorModelInDouble, ()) {
+  const FccRecipe recipe = *colliding_fcc_recipes(2);
+  const System<double> s = build_fcc<double>(recipe);
+  const double period = period_of(s);
+  const auto p = params<Spring>(stiffness<double>(), 0.0, 0.0);
+  const int periods = 5, n = 20, refinement = 8;
+  const Trace<double> coarse = run<Spring>(s, p, period / n, long(periods) * n);
+  const Trace<double> fine = run<Spring>(s, p, period / (refinement * n), long(periods) * refinement * n);
+  const double e_coarse = max_energy_error(coarse), e_fine = max_energy_error(fine);
+  const double order = observed_order(e_coarse, e_fine, refinement);
+  const double residual_order = observed_order(coarse.shadow_residual, fine.shadow_residual, refinement);
+  RC_LOG() << "max |E - E0| / E0 = " << e_coarse << " (N = " << n << "), " << e_fine << " (N = " << refinement * n
+           << "), observed order " << order << "; residual after the error model " << coarse.shadow_residual << ", "
+           << fine.shadow_residual << ", observed order " << residual_order << "; contacts " << fine.contacts_min
+           << ".." << fine.contacts_max << "\n";
+  RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
+  log_system(s);
+  Measurements::record("energy order, colliding, N 20 -> 160 (not asserted)", order);
+  Measurements::record("energy residual order after shadow + crossing jumps, colliding, N 20 -> 160", residual_order);
+  Measurements::record("N^3 residual after shadow + crossing jumps, colliding, N = 160",
+                       fine.shadow_residual * std::pow(refinement * n, 3));
+  RC_ASSERT(fine.contacts_max > fine.contacts_min);  // contacts did open and close
+  RC_ASSERT(fine.shadow_residual > 100 * floor_of(fine, long(periods) * refinement * n));
+  RC_ASSERT(residual_order >= 2.5);
+}
+
+// 3. No drift over long runs (persistent network, 20000 steps at N = 20).
+// The error e_n = E_n / E_0 - 1 is fitted by a + b t_n / t_end; the secular
+// change b is compared with the oscillation amplitude A = max |e - fit|.
+// Bound: a bounded quasi-periodic error whose slowest component has period
+// P_s gives |b| of order A P_s / t_end.  The run spans 1000 bound periods P;
+// the slowest lattice modes are within a factor L / (2 d) <= 4.3 of the
+// fastest, but E's error also oscillates at difference frequencies (beats),
+// which can be slower; |b| <= A / 20 allows components up to t_end / 20 =
+// 50 P.  A real drift (a non-symplectic or inconsistent step) grows
+// linearly, ~ n h^3 per step, and would exceed A within a few thousand
+// steps.  Round-off adds a random walk below the floor 4 sqrt(n) eps V
+// tr(sigma) / E_0 ~ 1e-11 at n = 20000 in double, against A ~ 3e-6.
+// Measured: |b| / A = 4e-4 .. 8e-4 (double), 8e-5 (long double), printed.
+template <class T> void check_no_drift(const FccRecipe& recipe) {
+  const System<T> s = build_fcc<T>(recipe);
+  const T period = period_of(s);
+  const auto p = params<Spring>(stiffness<T>(), T(0), T(0));
+  const long steps = 20000;
+  const Trace<T> t = run<Spring>(s, p, period / 20, steps);
+  ASSERT_EQ(t.contacts_min, 6 * s.particles.size());
+  ASSERT_EQ(t.contacts_max, 6 * s.particles.size());
+  // Least-squares line through (x_n, e_n), x_n = n / steps in [0, 1].
+  const double count = double(t.E.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::vector<double> e(t.E.size());
+  for (std::size_t n = 0; n < t.E.size(); ++n) {
+    e[n] = double((t.E[n] - t.E[0]) / t.E[0]);
+    const double x = double(n) / steps;
+    sx += x, sy += e[n], sxx += x * x, sxy += x * e[n];
+  }
+  const double b = (count * sxy - sx * sy) / (count * sxx - sx * sx), a = (sy - b * sx) / count;
+  double amplitude = 0;
+  for (std::size_t n = 0; n < e.size(); ++n) amplitude = std::max(amplitude, std::abs(e[n] - a - b * double(n) / steps));
+  std::printf("[%s] %zu spheres, 20000 steps at P/20: secular change b = %.3e, amplitude A = %.3e, |b|/A = %.2e\n",
+              std::string(precision_name<T>()).c_str(), s.particles.size(), b, amplitude, std::abs(b) / amplitude);
+  EXPECT_LE(std::abs(b), amplitude / 20);
+}
+
+TEST(Energy, NoDriftOverTwentyThousandStepsInDouble) {
+  check_no_drift<double>(FccRecipe{{2, 2, 3}, 20, 2, 1, 200, 1});
+  check_no_drift<double>(FccRecipe{{3, 2, 2}, 12, 1, 0, 150, 2});
+}
+TEST(Energy, NoDriftOverTwentyThousandStepsInLongDouble) {
+  check_no_drift<long double>(FccRecipe{{2, 2, 2}, 25, 3, 1, 100, 3});
+}
+
+// 4. Dissipation on a persistent network: one of the four dissipative
+// models, gamma = 0.1 .. 5 kg/s (paper: 1), gamma_b = 0.1 .. 10 kg/s (paper:
+// 0.1).  Asserts: D >= 0 at every sample; the corrected balance residual
+// R_c has observed order in [1.8, 2.2] (same derivation as test 1: the
+// dissipative terms add gamma h / m <= 0.02 to the relative O(h^2) terms);
+// no step raises E by more than A_cons = max |E_n - E_0| of the same system
+// and h without dissipation.  Measured: corrected order 1.98 .. 2.04, raw
+// order 0.39 .. 3.4 (not asserted: first order plus cancellations).
+struct DissipativeCase {
+  int model;  // 0 background, 1 dashpot, 2 dashpot with force end, 3 paper (dashpot + background)
+  int gamma_tenths, gamma_b_tenths;
+};
+void showValue(const DissipativeCase& c, std::ostream& os) {
+  static const char* names[] = {"background", "dashpot", "dashpot (force end)", "dashpot + background"};
+  os << names[c.model] << ", gamma = " << c.gamma_tenths / 10.0 << " kg/s, gamma_b = " << c.gamma_b_tenths / 10.0
+     << " kg/s";
+}
+std::string effects_of(const DissipativeCase& c) {
+  std::ostringstream out;
+  out << "linear_spring = { k = 1e8 }\n";
+  if (c.model != 0) out << "normal_dashpot = { gamma = " << c.gamma_tenths << "e-1 }\n";
+  if (c.model == 0 || c.model == 3) out << "background_dissipation = { gamma_b = " << c.gamma_b_tenths << "e-1 }\n";
+  if (c.model == 2) out << "contact_end = \"force\"\n";
+  return out.str();
+}
+rc::Gen<DissipativeCase> dissipative_cases() {
+  return rc::gen::apply([](int m, int g, int gb) { return DissipativeCase{m, g, gb}; }, rc::gen::inRange(0, 4),
+                        rc::gen::inRange(1, 51), rc::gen::inRange(1, 101));
+}
+
+template <class M, class T> void check_balance(const System<T>& s, const DissipativeCase& c, int periods) {
+  const T period = period_of(s);
+  const T gamma = T(c.gamma_tenths) / 10, gamma_b = T(c.gamma_b_tenths) / 10;
+  const auto p = params<M>(stiffness<T>(), gamma, gamma_b);
+  const int n = 20;
+  const T h = period / n;
+  const Trace<T> coarse = run<M>(s, p, h, long(periods) * n);
+  const Trace<T> fine = run<M>(s, p, h / 2, long(periods) * 2 * n);
+  const Trace<T> conservative = run<Spring>(s, params<Spring>(stiffness<T>(), T(0), T(0)), h, long(periods) * n);
+  const Balance bc = balance(coarse, h), bf = balance(fine, T(h / 2));
+  const double order = std::log2(bc.corrected / bf.corrected);
+  const double oscillation = max_energy_error(conservative) * double(conservative.E[0]);
+  RC_LOG() << precision_name<T>() << ": E " << double(coarse.E[0]) << " -> " << double(coarse.E.back())
+           << " J; corrected residual " << bc.corrected << " (h), " << bf.corrected << " (h/2), order " << order
+           << "; raw residual " << bc.raw << ", " << bf.raw << ", order " << std::log2(bc.raw / bf.raw)
+           << "; max rise per step " << bc.rise << " J vs conservative oscillation " << oscillation << " J\n";
+  RC_LOG() << std::hexfloat << "P = " << double(period) << " s, h = P / N\n" << std::defaultfloat;
+  log_system(s, effects_of(c));
+  for (const Trace<T>* t : {&coarse, &fine}) {
+    RC_ASSERT(t->contacts_min == 6 * s.particles.size());
+    RC_ASSERT(t->contacts_max == 6 * s.particles.size());
+    RC_ASSERT(t->dissipation_min >= 0.0);
+  }
+  const std::string tag = std::string(precision_name<T>());
+  Measurements::record("balance order, corrected, persistent, " + tag, order);
+  Measurements::record("balance order, raw, persistent, " + tag, std::log2(bc.raw / bf.raw));
+  Measurements::record("max rise per step / conservative oscillation, " + tag, std::max(bc.rise, bf.rise) / oscillation);
+  RC_ASSERT(bf.corrected > 1000 * floor_of(fine, long(periods) * 2 * n));
+  RC_ASSERT(order >= order_low);
+  RC_ASSERT(order <= order_high);
+  RC_ASSERT(bc.rise <= oscillation);
+  RC_ASSERT(bf.rise <= oscillation);
+}
+
+template <class T> void check_balance_any(const FccRecipe& recipe, const DissipativeCase& c, int periods) {
+  const System<T> s = build_fcc<T>(recipe);
+  switch (c.model) {
+    case 0: check_balance<SpringBackground>(s, c, periods); break;
+    case 1: check_balance<SpringDashpot>(s, c, periods); break;
+    case 2: check_balance<SpringDashpotForceEnd>(s, c, periods); break;
+    default: check_balance<Paper>(s, c, periods); break;
   }
 }
 
-template <class M> void explore_dissipation(const char* name, FccRecipe r, double gamma, double gamma_b, int periods) {
-  auto s = build_fcc<double>(r);
-  double k = stiffness<double>();
-  double period = 2 * M_PI / omega_bound(s, k);
-  auto p = params<M>(k, gamma, gamma_b);
-  double pR = 0, pRc = 0, prise = 0;
-  for (int N : {10, 20, 40, 80, 160}) {
-    double h = period / N;
-    auto tr = run<M>(s, p, h, long(periods) * N);
-    double R, Rc, rise;
-    residuals(tr, h, R, Rc, rise);
-    std::printf("%s N %d contacts %zu..%zu E %.3e -> %.3e R %.3e (%.2f) Rc %.3e (%.2f) rise %.3e (%.2f)\n", name, N,
-                tr.contacts_min, tr.contacts_max, double(tr.E[0]), double(tr.E.back()), R, pR ? std::log2(pR / R) : 0,
-                Rc, pRc ? std::log2(pRc / Rc) : 0, rise, prise > 0 && rise > 0 ? std::log2(prise / rise) : 0);
-    pR = R, pRc = Rc, prise = rise;
+RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInDouble, ()) {
+  check_balance_any<double>(*persistent_fcc_recipes(2), *dissipative_cases(), 10);
+}
+RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
+  check_balance_any<long double>(*persistent_fcc_recipes(2), *dissipative_cases(), 4);
+}
+
+// 5. Dissipation with contacts opening and closing, N = 20 against N = 160,
+// on the corrected residual R_c (the raw one mixes the smooth first-order
+// term (h/4) dD with O(h^2) terms that can cancel at one N and not at
+// another: N |R| went 17.5, 17.5, 9.5, 9.8 at N = 20, 23, 27, 31 and 18.7 at
+// N = 80 in one case).
+//  * background dissipation only: the background force is continuous (only
+//    the spring's derivative jumps, as in test 2), so R_c is O(h^2) with a
+//    phase-dependent constant: observed order in [1.8, 2.2] (test 2's
+//    reasoning);
+//  * with a dashpot: the force gamma delta' jumps at contact start and end
+//    (delta' != 0 there), an O(h) impulse error per event, (theta - 1/2) h
+//    times the jump, and an O(h) trapezoid error in W.  So R_c = C1 h + C2
+//    h^2 (measured: N R_c falls steadily, 0.086 -> 0.042 from N = 20 to
+//    160, observed orders 1.26 .. 1.42: the h^2 part still matters at N =
+//    20).  Asserted: at least first order, observed order >= 0.8 (the 0.2
+//    margin again tolerates a factor 1.52 in the phase-dependent C1).
+// D >= 0 at every sample in both runs.
+template <class M> void check_colliding_balance(const System<double>& s, const DissipativeCase& c, bool second_order) {
+  const double period = period_of(s);
+  const auto p = params<M>(stiffness<double>(), c.gamma_tenths / 10.0, c.gamma_b_tenths / 10.0);
+  const int periods = 5, n = 20, refinement = 8;
+  const Trace<double> coarse = run<M>(s, p, period / n, long(periods) * n);
+  const Trace<double> fine = run<M>(s, p, period / (refinement * n), long(periods) * refinement * n);
+  const Balance bc = balance(coarse, period / n), bf = balance(fine, period / (refinement * n));
+  const double order = observed_order(bc.corrected, bf.corrected, refinement);
+  RC_LOG() << "corrected residual " << bc.corrected << " (N = " << n << "), " << bf.corrected << " (N = "
+           << refinement * n << "), observed order " << order << "; raw " << bc.raw << ", " << bf.raw
+           << "; contacts " << fine.contacts_min << ".." << fine.contacts_max << "\n";
+  RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
+  log_system(s, effects_of(c));
+  Measurements::record(std::string("balance order, corrected, colliding, N 20 -> 160, ") +
+                           (second_order ? "background only" : "with dashpot"),
+                       order);
+  RC_ASSERT(coarse.dissipation_min >= 0.0);
+  RC_ASSERT(fine.dissipation_min >= 0.0);
+  RC_ASSERT(fine.contacts_max > fine.contacts_min);
+  RC_ASSERT(bf.corrected > 1000 * floor_of(fine, long(periods) * refinement * n));
+  if (second_order) {
+    RC_ASSERT(order >= order_low);
+    RC_ASSERT(order <= order_high);
+  } else {
+    RC_ASSERT(order >= 0.8);
   }
 }
 
-TEST(Explore, Dissipation) {
-  FccRecipe lat{{2, 2, 3}, 20, 2, 1, 200, 1};
-  explore_dissipation<SpringBackground>("lattice bg 0.1", lat, 0, 0.1, 20);
-  explore_dissipation<SpringBackground>("lattice bg 10", lat, 0, 10, 20);
-  explore_dissipation<SpringDashpot>("lattice dashpot 1", lat, 1, 0, 20);
-  explore_dissipation<SpringDashpotForceEnd>("lattice dashpot force end 1", lat, 1, 0, 20);
-  explore_dissipation<Paper>("lattice paper", lat, 1, 0.1, 20);
-  FccRecipe col{{2, 2, 3}, 3, 5, 30, 1500, 1};
-  explore_dissipation<Spring>("colliding spring", col, 0, 0, 20);
-  explore_dissipation<SpringBackground>("colliding bg 1", col, 0, 1, 20);
-  explore_dissipation<SpringDashpot>("colliding dashpot", col, 1, 0, 20);
-  explore_dissipation<SpringDashpotForceEnd>("colliding dashpot force end", col, 1, 0, 20);
-  explore_dissipation<Paper>("colliding paper", col, 1, 0.1, 20);
-}
-
-TEST(Explore, Drift) {
-  for (bool persistent : {true, false}) {
-    FccRecipe r = persistent ? FccRecipe{{2, 2, 3}, 20, 2, 1, 200, 1} : FccRecipe{{2, 2, 3}, 3, 5, 30, 1500, 1};
-    auto s = build_fcc<double>(r);
-    double k = stiffness<double>();
-    double period = 2 * M_PI / omega_bound(s, k);
-    auto p = params<Spring>(k, 0.0, 0.0);
-    for (int N : {20, 40}) {
-      auto t0 = std::chrono::steady_clock::now();
-      long steps = 20000;
-      auto tr = run<Spring>(s, p, period / N, steps);
-      double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      // linear fit
-      double sx = 0, sy = 0, sxx = 0, sxy = 0; long n = tr.E.size();
-      std::vector<double> e(n);
-      for (long i = 0; i < n; ++i) { e[i] = double(tr.E[i] / tr.E[0] - 1); double x = double(i) / steps; sx += x; sy += e[i]; sxx += x * x; sxy += x * e[i]; }
-      double b = (n * sxy - sx * sy) / (n * sxx - sx * sx), a = (sy - b * sx) / n;
-      double amp = 0, fh = 0, sh = 0;
-      for (long i = 0; i < n; ++i) { amp = std::max(amp, std::abs(e[i] - a - b * double(i) / steps)); if (i < n/2) fh = std::max(fh, std::abs(e[i])); else sh = std::max(sh, std::abs(e[i])); }
-      std::printf("drift %s N %d contacts %zu..%zu slope*T %.3e amplitude %.3e  max first half %.3e second half %.3e %.2fs\n",
-                  persistent ? "persistent" : "colliding", N, tr.contacts_min, tr.contacts_max, b, amp, fh, sh, secs);
-    }
+RC_GTEST_PROP(Energy, CollidingDissipativePackingBalancesInDouble, ()) {
+  const System<double> s = build_fcc<double>(*colliding_fcc_recipes(2));
+  const DissipativeCase c = *dissipative_cases();
+  switch (c.model) {
+    case 0: check_colliding_balance<SpringBackground>(s, c, true); break;
+    case 1: check_colliding_balance<SpringDashpot>(s, c, false); break;
+    case 2: check_colliding_balance<SpringDashpotForceEnd>(s, c, false); break;
+    default: check_colliding_balance<Paper>(s, c, false); break;
   }
 }
 
-TEST(Explore, DriftSeries) {
-  for (std::uint64_t seed : {1, 2, 3}) {
-    FccRecipe r{{2, 2, 3}, 3, 5, 30, 1500, seed};
-    auto s = build_fcc<double>(r);
-    double k = stiffness<double>();
-    double period = 2 * M_PI / omega_bound(s, k);
-    auto p = params<Spring>(k, 0.0, 0.0);
-    for (int N : {20, 28, 40, 80}) {
-      long steps = 20000;
-      auto tr = run<Spring>(s, p, period / N, steps);
-      std::printf("seed %lu N %2d:", seed, N);
-      for (long i = 0; i <= steps; i += 2000) std::printf(" %+.2e", double(tr.E[i] / tr.E[0] - 1));
-      std::printf("\n");
-    }
-  }
-}
-
-template <class T> void time_type(const char* name) {
-  FccRecipe r{{2, 2, 3}, 20, 2, 1, 200, 1};
-  auto s = build_fcc<T>(r);
-  T k = stiffness<T>();
-  T period = 2 * pi<T>() / omega_bound(s, k);
-  auto p = params<Paper>(k, T(1), T(1) / 10);
-  Simulation<Paper, T> sim(s, p, period / 40);
-  auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 200; ++i) sim.step();
-  auto t1 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 200; ++i) { auto sn = snapshot(sim); (void)sn; }
-  auto t2 = std::chrono::steady_clock::now();
-  std::printf("%s: step %.1f us snapshot %.1f us\n", name, std::chrono::duration<double>(t1 - t0).count() / 200 * 1e6,
-              std::chrono::duration<double>(t2 - t1).count() / 200 * 1e6);
-}
-TEST(Explore, Timing) {
-  time_type<double>("double");
-  time_type<long double>("long double");
-  time_type<float128>("float128");
-}
 }  // namespace
 }  // namespace veridem::physics
