@@ -39,7 +39,8 @@ template <class T> void check_equal_sets(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
   const T r_max = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
   const PairList<T> expected = all_pairs(s);  // already in (i, j) order
-  RC_LOG() << "contacts: " << expected.size();
+  RC_LOG() << "contacts: " << expected.size() << "\nthe system as a scene (rerun with veridem run):\n"
+           << testing::as_scene_toml(s, "linear_spring = { k = 1e8 }\n");
   RC_ASSERT(cell_list_pairs(s, r_max) == expected);
 }
 
