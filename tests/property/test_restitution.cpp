@@ -138,6 +138,20 @@ TEST(Restitution, PaperSmallestPairGivesThePapersNumbers) {
   EXPECT_NEAR(r.t_c * 1e6, 0.2279, 0.00005) << "t_c rounds to the paper's 0.2279 us";
 }
 
+// With contact_end = force the spheres fly apart freely once the force is
+// zero: the relative velocity when they separate (delta = 0) equals the one
+// at the force end.  Without background dissipation nothing acts in
+// between, so the two differ only by the linear interpolation of the two
+// crossings, each within one step's velocity change: relative 2/N.  (The
+// overlap-end law would keep a tensile dashpot force acting and lower the
+// separation velocity by ~1 % for the paper's pair.)
+TEST(Restitution, ForceEndSeparatesFreely) {
+  CollideInput in;
+  in.end = "force";
+  const CollideResult r = collide(in);
+  EXPECT_NEAR(r.e_separation / r.e, 1.0, 2.0 / 5000) << "e at force end " << r.e << ", at separation " << r.e_separation;
+}
+
 // For the paper's pair the first-order term dominates cleanly (equal
 // masses, no background: the jump alignment enters only through t_start):
 // the observed order between successive halvings of dt is 1 to within the

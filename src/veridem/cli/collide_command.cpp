@@ -64,8 +64,9 @@ Command add_collide_command(CLI::App& app) {
     const double e_exact = double(x.e), t_c_exact = double(x.t_c), overlap_exact = double(x.max_overlap);
     if (a->json) {
       std::printf("{\"precision\": \"%s\", \"end\": \"%s\", \"dt\": %.17g, \"steps\": %zu, \"e\": %.17g, \"t_c\": %.17g, "
-                  "\"max_overlap\": %.17g, \"e_exact\": %.17g, \"t_c_exact\": %.17g, \"max_overlap_exact\": %.17g}\n",
-                  a->precision.c_str(), a->input.end.c_str(), r.dt, r.steps, r.e, r.t_c, r.max_overlap, e_exact,
+                  "\"max_overlap\": %.17g, \"e_separation\": %.17g, \"e_exact\": %.17g, \"t_c_exact\": %.17g, "
+                  "\"max_overlap_exact\": %.17g}\n",
+                  a->precision.c_str(), a->input.end.c_str(), r.dt, r.steps, r.e, r.t_c, r.max_overlap, r.e_separation, e_exact,
                   t_c_exact, overlap_exact);
       return 0;
     }

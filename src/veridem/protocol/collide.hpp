@@ -26,6 +26,7 @@ struct CollideInput {
 struct CollideResult {
   // Measured, in the run's precision, rounded to double for reporting.
   double e, t_c, t_start, max_overlap, dt;
+  double e_separation;  // -u / u(t_start) when the spheres separate (delta = 0); = e up to background decay
   std::size_t steps;
   // The simulated problem, exactly.
   bin50 r1, r2, m1, m2, k, gamma, gamma_b, gap, v1, v2, time_step;

@@ -85,7 +85,7 @@ template <class T> CollideResult collide_in(const CollideInput& in) {
   const System<T> start = collision_system(c);
   const T centre_distance = start.particles.position[1].x() - start.particles.position[0].x();  // exact (Sterbenz)
   auto wide = [](const T& x) { return bin50(x); };
-  return {double(m.e), double(m.t_c), double(m.t_start), double(m.max_overlap), double(c.dt), m.steps,
+  return {double(m.e), double(m.t_c), double(m.t_start), double(m.max_overlap), double(c.dt), double(m.e_separation), m.steps,
           wide(c.r1), wide(c.r2), wide(c.m1), wide(c.m2), wide(k), wide(gamma), wide(gamma_b),
           wide(centre_distance) - wide(c.r1) - wide(c.r2), wide(c.v1), wide(c.v2), wide(c.dt)};
 }

@@ -7,7 +7,10 @@
 //   t_start  when the overlap delta first turns positive,
 //   t_end    when delta returns to 0 (contact_end = overlap) or the force
 //            k delta + gamma d delta/dt reaches 0 (contact_end = force),
-//   t_c = t_end - t_start,  e = -u(t_end) / u(t_start),  u = d delta/dt.
+//   t_c = t_end - t_start,  e = -u(t_end) / u(t_start),  u = d delta/dt,
+//   e_separation = -u / u(t_start) when delta returns to 0: for the force end
+//            after the spheres flew apart freely (no force between t_end and
+//            separation), so it equals e up to background decay.
 // Crossing times and u are interpolated linearly between the two steps that
 // bracket the crossing (second-order accurate for smooth crossings), so the
 // measurement converges with dt rather than being quantised to whole steps.
@@ -27,7 +30,7 @@ template <class T> struct CollisionSetup {
 };
 
 template <class T> struct CollisionMeasurement {
-  T t_start, t_c, e, max_overlap;
+  T t_start, t_c, e, e_separation, max_overlap;
   std::size_t steps;
 };
 
@@ -83,12 +86,15 @@ CollisionMeasurement<T> measure_collision(const CollisionSetup<T>& c, const type
     } else if (touching) {
       if (now.overlap > m.max_overlap) m.max_overlap = now.overlap;
       const bool ended = ends_at_zero_force ? now.force <= 0 : now.overlap <= 0;
-      if (ended) {
+      if (ended && m.steps == 0) {
         const Sample end = crossing(previous, now, ends_at_zero_force ? &Sample::force : &Sample::overlap);
         m.t_start = start.time;
         m.t_c = end.time - start.time;
         m.e = -end.rate / start.rate;
         m.steps = step;
+      }
+      if (m.steps != 0 && now.overlap <= 0) {
+        m.e_separation = -crossing(previous, now, &Sample::overlap).rate / start.rate;
         return m;
       }
     }
