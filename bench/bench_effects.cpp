@@ -7,7 +7,7 @@
 // Expected: Registry/spring == Handwritten/spring (the machinery is free);
 // adding the dashpot or the background costs what their arithmetic costs.
 #include "veridem/contact/forces.hpp"
-#include "veridem/contact/law_registry.hpp"
+#include "veridem/contact/make_params.hpp"
 #include "veridem/protocol/initial_state.hpp"
 
 #include <benchmark/benchmark.h>
@@ -39,20 +39,7 @@ const System<double>& packing() {
   return s;
 }
 
-template <class M> typename M::template Params<double> paper_params() {
-  typename M::template Params<double> p{};
-  std::apply(
-      [](auto&... e) {
-        auto set = [](auto& effect) {
-          if constexpr (requires { effect.k; }) effect.k = 1e8;
-          if constexpr (requires { effect.gamma; }) effect.gamma = 1;
-        };
-        (set(e), ...);
-      },
-      p.contact.of_effect);
-  std::apply([](auto&... b) { ((b.gamma_b = 0.1), ...); }, p.body);
-  return p;
-}
+template <class M> typename M::template Params<double> paper_params() { return make_params<M>(1e8, 1.0, 0.1); }
 
 template <std::size_t Index> void Registry(benchmark::State& state) {
   const System<double>& s = packing();

@@ -30,6 +30,7 @@
 #include "veridem/body/background_dissipation.hpp"
 #include "veridem/contact/effects/linear_spring.hpp"
 #include "veridem/contact/effects/normal_dashpot.hpp"
+#include "veridem/contact/make_params.hpp"
 #include "veridem/contact/model.hpp"
 #include "veridem/observables/snapshot.hpp"
 #include "veridem/partition/all_pairs.hpp"
@@ -58,15 +59,9 @@ using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, B
 template <class T> T stiffness() { return T(100000000); }
 template <class T> T density() { return T(2000); }
 
-// Parameters of any registry-shaped model: k always, gamma and gamma_b where
-// the model has them.
-template <class T> void assign(LinearSpring::Params<T>& p, const T& k, const T&) { p.k = k; }
-template <class T> void assign(NormalDashpot::Params<T>& p, const T&, const T& gamma) { p.gamma = gamma; }
+// Parameters: veridem::make_params (contact/make_params.hpp).
 template <class M, class T> typename M::template Params<T> params(const T& k, const T& gamma, const T& gamma_b) {
-  typename M::template Params<T> p{};
-  std::apply([&](auto&... e) { ((assign(e, k, gamma)), ...); }, p.contact.of_effect);
-  std::apply([&](auto&... b) { ((b.gamma_b = gamma_b), ...); }, p.body);
-  return p;
+  return make_params<M>(k, gamma, gamma_b);
 }
 
 struct FccRecipe {

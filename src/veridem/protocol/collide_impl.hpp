@@ -1,7 +1,7 @@
 // The body of collide_in<T>; included by the per-precision instantiation files.
 #pragma once
 
-#include "veridem/contact/law_registry.hpp"
+#include "veridem/contact/make_params.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/protocol/collide.hpp"
 #include "veridem/protocol/collision.hpp"
@@ -11,9 +11,6 @@
 namespace veridem {
 
 namespace detail {
-template <class T> void assign_effect(LinearSpring::Params<T>& p, const T& k, const T&) { p.k = k; }
-template <class T> void assign_effect(NormalDashpot::Params<T>& p, const T&, const T& gamma) { p.gamma = gamma; }
-
 template <class T> T positive_option(const std::string& text, const char* option, bool zero_allowed) {
   T value;
   try {
@@ -26,13 +23,6 @@ template <class T> T positive_option(const std::string& text, const char* option
   return value;
 }
 
-// Parameters for each registry shape; effects absent from the model are ignored.
-template <class M, class T> typename M::template Params<T> make_collision_params(const T& k, const T& gamma, const T& gamma_b) {
-  typename M::template Params<T> p{};
-  std::apply([&](auto&... e) { ((assign_effect(e, k, gamma)), ...); }, p.contact.of_effect);
-  std::apply([&](auto&... b) { ((b.gamma_b = gamma_b), ...); }, p.body);
-  return p;
-}
 }  // namespace detail
 
 template <class T> CollideResult collide_in(const CollideInput& in) {
@@ -79,7 +69,7 @@ template <class T> CollideResult collide_in(const CollideInput& in) {
   const bool force_end = in.end == "force" && gamma > 0;  // without a dashpot the two ends coincide
   const ModelChoice choice = select_model(effects, force_end ? "force" : "overlap");
   const CollisionMeasurement<T> m = with_model(choice.index, [&]<class M>() {
-    return measure_collision<M>(c, detail::make_collision_params<M>(k, gamma, gamma_b), k, gamma, force_end);
+    return measure_collision<M>(c, make_params<M>(k, gamma, gamma_b), k, gamma, force_end);
   });
 
   const System<T> start = collision_system(c);
