@@ -4,7 +4,8 @@ add_executable(unit_tests
   test_exact_storage.cpp
   test_registry.cpp
   test_tensor_invariants.cpp
-  test_box_deformation.cpp)
+  test_box_deformation.cpp
+  test_state_reader.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(unit_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
 

@@ -1,7 +1,10 @@
 #include "veridem/io/h5_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 #include <unistd.h>
 
 namespace veridem::h5 {
@@ -126,5 +129,164 @@ void OutputFile::commit() {
     throw std::runtime_error("cannot rename " + temporary_ + " to " + destination_);
   committed_ = true;
 }
+
+}  // namespace veridem::h5
+
+namespace veridem::h5 {
+namespace {
+// Turns off HDF5's printing of its error stack while alive: a missing
+// object is reported once, by our exception.
+class SilentErrors {
+ public:
+  SilentErrors() {
+    H5Eget_auto2(H5E_DEFAULT, &handler_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~SilentErrors() { H5Eset_auto2(H5E_DEFAULT, handler_, data_); }
+  SilentErrors(const SilentErrors&) = delete;
+  SilentErrors& operator=(const SilentErrors&) = delete;
+
+ private:
+  H5E_auto2_t handler_ = nullptr;
+  void* data_ = nullptr;
+};
+
+bool is_float64(hid_t type) { return H5Tget_class(type) == H5T_FLOAT && H5Tget_size(type) <= sizeof(double); }
+}  // namespace
+
+InputFile::InputFile(std::string path) : path_(std::move(path)) {
+  SilentErrors quiet;
+  std::error_code ignored;
+  if (!std::filesystem::exists(path_, ignored)) throw error("no such file");
+  const htri_t is_hdf5 = H5Fis_hdf5(path_.c_str());
+  if (is_hdf5 == 0) throw error("not an HDF5 file");
+  if (is_hdf5 < 0) throw error("cannot open (is it a readable file?)");
+  file_ = Handle(require(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open the file"), H5Fclose);
+}
+
+bool InputFile::exists(const std::string& object) const {
+  SilentErrors quiet;
+  // H5Lexists fails unless every group on the way exists: walk down.
+  std::size_t end = 0;
+  do {
+    end = object.find('/', end + 1);
+    const std::string prefix = object.substr(0, end);
+    if (prefix != "/" && H5Lexists(file_.id(), prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+  } while (end != std::string::npos);
+  return true;
+}
+
+bool InputFile::has_attribute(const std::string& object, const std::string& name) const {
+  SilentErrors quiet;
+  return exists(object) && H5Aexists_by_name(file_.id(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<std::string> InputFile::children(const std::string& group) const {
+  SilentErrors quiet;
+  if (!exists(group)) throw error("no group " + group);
+  const hid_t id = H5Gopen2(file_.id(), group.c_str(), H5P_DEFAULT);
+  if (id < 0) throw error(group + " is not a group");
+  const Handle g(id, H5Gclose);
+  H5G_info_t info;
+  require(H5Gget_info(g.id(), &info), "list " + group);
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t size = H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    std::vector<char> name(require(size, "list " + group) + 1);
+    H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+    names.emplace_back(name.data(), size);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Array<double> InputFile::read_float64(const std::string& dataset) const {
+  SilentErrors quiet;
+  const Handle d = open_dataset(dataset);
+  const Handle type(require(H5Dget_type(d.id()), "read the type of " + dataset), H5Tclose);
+  if (!is_float64(type.id())) throw error(dataset + " is not a float64 dataset");
+  const Handle space(require(H5Dget_space(d.id()), "read the shape of " + dataset), H5Sclose);
+  if (H5Sget_simple_extent_type(space.id()) == H5S_NULL) throw error(dataset + " has no dataspace");
+  std::vector<hsize_t> dims(require(H5Sget_simple_extent_ndims(space.id()), "read the shape of " + dataset));
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  Array<double> out{std::vector<double>(H5Sget_simple_extent_npoints(space.id())),
+                    std::vector<std::size_t>(dims.begin(), dims.end())};
+  if (!out.values.empty())
+    require(H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()), "read " + dataset);
+  return out;
+}
+
+std::string InputFile::read_string(const std::string& dataset) const {
+  SilentErrors quiet;
+  const Handle d = open_dataset(dataset);
+  return read_scalar_string(d.id(), false, "dataset " + dataset);
+}
+
+std::string InputFile::read_string_attribute(const std::string& object, const std::string& name) const {
+  SilentErrors quiet;
+  const Handle a = open_attribute(object, name);
+  return read_scalar_string(a.id(), true, "attribute " + name + " of " + object);
+}
+
+double InputFile::read_float64_attribute(const std::string& object, const std::string& name) const {
+  SilentErrors quiet;
+  const Handle a = open_attribute(object, name);
+  const std::string description = "attribute " + name + " of " + object;
+  const Handle type(require(H5Aget_type(a.id()), "read the type of " + description), H5Tclose);
+  const Handle space(require(H5Aget_space(a.id()), "read the shape of " + description), H5Sclose);
+  if (!is_float64(type.id()) || H5Sget_simple_extent_npoints(space.id()) != 1)
+    throw error(description + " is not a float64 scalar");
+  double value = 0;
+  require(H5Aread(a.id(), H5T_NATIVE_DOUBLE, &value), "read " + description);
+  return value;
+}
+
+Handle InputFile::open_dataset(const std::string& dataset) const {
+  if (!exists(dataset)) throw error("no dataset " + dataset);
+  const hid_t id = H5Dopen2(file_.id(), dataset.c_str(), H5P_DEFAULT);
+  if (id < 0) throw error(dataset + " is not a dataset");
+  return {id, H5Dclose};
+}
+
+Handle InputFile::open_attribute(const std::string& object, const std::string& name) const {
+  if (!exists(object)) throw error("no object " + object + " (looking for its attribute " + name + ")");
+  if (!has_attribute(object, name)) throw error("no attribute " + name + " on " + object);
+  return {require(H5Aopen_by_name(file_.id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                  "open attribute " + name + " of " + object),
+          H5Aclose};
+}
+
+// Strings are read in their own character set, so that no conversion is
+// attempted.  The writer stores variable-length strings (string_type above);
+// its first version (commit c176337, same format version) fixed-length ones.
+std::string InputFile::read_scalar_string(hid_t object, bool is_attribute, const std::string& description) const {
+  const Handle type(require(is_attribute ? H5Aget_type(object) : H5Dget_type(object), "read the type of " + description),
+                    H5Tclose);
+  const Handle space(require(is_attribute ? H5Aget_space(object) : H5Dget_space(object), "read the shape of " + description),
+                     H5Sclose);
+  if (H5Tget_class(type.id()) != H5T_STRING || H5Sget_simple_extent_npoints(space.id()) != 1)
+    throw error(description + " is not a string");
+  auto read = [&](void* buffer) {
+    require(is_attribute ? H5Aread(object, type.id(), buffer) : H5Dread(object, type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer),
+            "read " + description);
+  };
+  if (H5Tis_variable_str(type.id()) > 0) {
+    char* text = nullptr;
+    read(&text);
+    const std::string value = text ? text : "";
+    H5Dvlen_reclaim(type.id(), space.id(), H5P_DEFAULT, &text);
+    return value;
+  }
+  std::vector<char> text(H5Tget_size(type.id()) + 1, '\0');  // + 1: the writer left no room for a NUL
+  read(text.data());
+  return text.data();
+}
+
+hid_t InputFile::require(hid_t id, const std::string& what) const {
+  if (id < 0) throw error("cannot " + what);
+  return id;
+}
+
+std::runtime_error InputFile::error(const std::string& what) const { return std::runtime_error(path_ + ": " + what); }
 
 }  // namespace veridem::h5

@@ -2,12 +2,14 @@
 //
 // A file is written under a temporary name beside its destination and
 // renamed over it only by commit(): a failed or interrupted run never leaves
-// a half-written file and never damages an existing one.
+// a half-written file and never damages an existing one.  InputFile reads
+// one back; its errors name the file and the object.
 #pragma once
 
 #include <hdf5.h>
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,39 @@ class OutputFile {
   std::string destination_, temporary_;
   Handle file_;
   bool committed_ = false;
+};
+
+// Values in row-major order and their shape (empty for a scalar).
+template <class V> struct Array {
+  std::vector<V> values;
+  std::vector<std::size_t> shape;
+};
+
+// A file opened read-only.  Objects are named by absolute paths, e.g.
+// "/stages/5_shear/state/position".  HDF5 prints nothing: every failure is a
+// std::runtime_error naming the file and the object
+// ("default.h5: no dataset /stages/5_shear/state/position").
+class InputFile {
+ public:
+  explicit InputFile(std::string path);  // throws if missing, unreadable or not HDF5
+  const std::string& path() const { return path_; }
+  bool exists(const std::string& object) const;
+  bool has_attribute(const std::string& object, const std::string& name) const;
+  std::vector<std::string> children(const std::string& group) const;  // sorted by name
+  Array<double> read_float64(const std::string& dataset) const;         // any float of <= 64 bits
+  std::string read_string(const std::string& dataset) const;            // scalar, variable or fixed length
+  std::string read_string_attribute(const std::string& object, const std::string& name) const;
+  double read_float64_attribute(const std::string& object, const std::string& name) const;
+
+ private:
+  Handle open_dataset(const std::string& dataset) const;
+  Handle open_attribute(const std::string& object, const std::string& name) const;
+  std::string read_scalar_string(hid_t object, bool is_attribute, const std::string& description) const;
+  hid_t require(hid_t id, const std::string& what) const;  // throws "cannot WHAT" if id < 0
+  std::runtime_error error(const std::string& what) const;
+
+  std::string path_;
+  Handle file_;
 };
 
 }  // namespace veridem::h5
