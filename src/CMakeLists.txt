@@ -16,6 +16,7 @@ add_library(veridem_core STATIC
   veridem/protocol/progress.cpp
   veridem/protocol/run_scene.cpp
   veridem/protocol/collide.cpp
+  veridem/moduli/measure.cpp
   veridem/instantiate/run_float.cpp
   veridem/instantiate/run_double.cpp
   veridem/instantiate/run_long_double.cpp
@@ -27,5 +28,6 @@ target_link_libraries(veridem_core PUBLIC veridem_flags Eigen3::Eigen Boost::hea
                       tomlplusplus::tomlplusplus quadmath)  # quadmath: float128, ships with GCC
 target_precompile_headers(veridem_core PRIVATE veridem/linalg.hpp)
 
-add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/cli/collide_command.cpp)
+add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/cli/collide_command.cpp
+                       veridem/cli/moduli_command.cpp)
 target_link_libraries(veridem PRIVATE veridem_core veridem_reference CLI11::CLI11)

@@ -139,9 +139,80 @@ class Run(unittest.TestCase):
         self.assertIn("box edge", r.stderr)
         self.assertEqual(sorted(os.listdir(self.dir.name)), ["s.toml"])
 
+    def test_a_scene_started_from_a_saved_state_continues_it_bit_for_bit(self):
+        # one run: randomise, compress, shear; a second: start from the first's
+        # compressed state and shear the same way, taking probes on copies
+        scene = self.write_scene(SMALL_SCENE.format(precision="float128"))
+        veridem("run", scene, "-o", self.path("s.h5"), "-q")
+        shear = SMALL_SCENE.format(precision="float128").split("[[stages]]")[3]
+        shear = shear.replace("deviatoric_strain = 0.01", "deviatoric_strain = 0.01\nprobe_every = 0.005")
+        continued = self.write_scene(
+            'precision = "float128"\n[start]\nfile = "s.h5"\nstage = "2_compress"\n'
+            + SMALL_SCENE.format(precision="float128").split("[effects]")[1].split("[time_step]")[0].join(["[effects]", ""])
+            + "[probes]\nmax_duration = 1e-7\n[[stages]]" + shear, "c.toml")
+        veridem("run", continued, "-o", self.path("c.h5"), "-q")
+        with h5py.File(self.path("s.h5"), "r") as a, h5py.File(self.path("c.h5"), "r") as b:
+            self.assertEqual(a.attrs["dt"], b.attrs["dt"])
+            for name in ("position", "velocity", "position_expansion", "velocity_expansion", "box_strain_expansion"):
+                np.testing.assert_array_equal(a["stages/3_shear/state"][name][()], b["stages/1_shear/state"][name][()])
+            probes = b["stages/1_shear/probes"]
+            np.testing.assert_allclose(probes["strain_dev"][()], [0, 0.005, 0.01], atol=1e-12)
+            self.assertEqual(probes["moduli"].shape, (3, 4))
+            self.assertEqual(sorted(probes["base_states"]), ["0", "1", "2"])
+            # a gas at volume fraction 0.5 has no static state: the probes say so
+            np.testing.assert_array_equal(probes["relaxed"][()], [0, 0, 0])
+            self.assertTrue(np.all(np.isnan(probes["moduli_hessian"][()])), "a gas has no rigid contact network")
+
+    def test_start_file_must_exist(self):
+        scene = self.write_scene('[start]\nfile = "missing.h5"\n[effects]\nlinear_spring = { k = 1e8 }\n'
+                                 '[[stages]]\ntype = "run"\nduration = 1e-7\n')
+        r = veridem("run", scene, "-o", self.path("x.h5"), "-q", check=False)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("missing.h5", r.stderr)
+        self.assertFalse(os.path.exists(self.path("x.h5")))
+
     def test_default_scene_parses_and_help_has_examples(self):
-        for command in ("run", "collide"):
+        for command in ("run", "collide", "moduli"):
             self.assertIn("Example", veridem(command, "--help").stdout)
+
+
+class Moduli(unittest.TestCase):
+    """veridem moduli on lattices: the closed forms of physics-facts section 3."""
+
+    @staticmethod
+    def fcc_exact(relative_overlap):
+        k, radius = 1e8, 1e-3
+        r = 2 * radius * (1 - relative_overlap)  # centre distance
+        x = 2 * radius * relative_overlap / r
+        c11 = 2 ** 0.5 * k / r * (1 - x)
+        c12 = k / (2 ** 0.5 * r) * (1 + 5 * x)
+        k_star = k / (2 * radius)
+        return {"B": (c11 + 2 * c12) / 3 / k_star, "A1": 0.0, "A2": 0.0, "G": (c11 - c12) / k_star}
+
+    def test_fcc_hessian_route_gives_the_closed_forms(self):
+        for overlap in ("0.001", "0.01"):
+            out = json.loads(veridem("moduli", "--lattice", "fcc", "--overlap", overlap, "--route", "hessian", "--json").stdout)
+            exact = self.fcc_exact(float(overlap))
+            for key in ("B", "A1", "A2", "G"):
+                # double round-off amplified by L / delta0 <= 4e3 (see tests/moduli/test_probe_route.cpp)
+                self.assertAlmostEqual(out[key], exact[key], delta=1e-10, msg=key)
+
+    def test_fcc_probe_route_agrees_to_first_order_in_the_amplitude(self):
+        out = json.loads(veridem("moduli", "--lattice", "fcc", "--overlap", "0.01", "--amplitude", "1e-6", "--json").stdout)
+        exact = self.fcc_exact(0.01)
+        self.assertTrue(out["relaxed"])
+        self.assertEqual(out["contacts_opened"] + out["contacts_closed"], [0, 0, 0, 0])
+        for key in ("B", "A1", "A2", "G"):
+            # a secant at e = 1e-6 differs from the tangent by O(e) relative to the moduli
+            self.assertAlmostEqual(out[key], exact[key], delta=1e-5, msg=key)
+
+    def test_bad_requests_are_named(self):
+        r = veridem("moduli", "--lattice", "fcc", "--overlap", "0.7", check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--overlap must lie in (0, 0.5)", r.stderr)
+        r = veridem("moduli", check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("give either a state file or --lattice", r.stderr)
 
 
 if __name__ == "__main__":

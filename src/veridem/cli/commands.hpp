@@ -12,5 +12,6 @@ using Command = std::function<int()>;
 
 Command add_run_command(CLI::App& app);
 Command add_collide_command(CLI::App& app);
+Command add_moduli_command(CLI::App& app);
 
 }  // namespace veridem::cli

@@ -11,10 +11,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const veridem::cli::Command run = veridem::cli::add_run_command(app);
   const veridem::cli::Command collide = veridem::cli::add_collide_command(app);
+  const veridem::cli::Command moduli = veridem::cli::add_moduli_command(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("collide")) return collide();
+    if (app.got_subcommand("moduli")) return moduli();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "veridem: error: %s\n", e.what());
     return 1;

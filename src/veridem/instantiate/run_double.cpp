@@ -1,9 +1,11 @@
 // The precision-generic entry points in double (one translation unit per
 // precision keeps compile time and memory per unit small).
+#include "veridem/moduli/measure_impl.hpp"
 #include "veridem/protocol/collide_impl.hpp"
 #include "veridem/protocol/run_scene_impl.hpp"
 
 namespace veridem {
 template RunSummary run_scene_in<double>(const Scene&, const RunOptions&);
 template CollideResult collide_in<double>(const CollideInput&);
+template ModuliReport measure_moduli_in<double>(const ModuliRequest&);
 }  // namespace veridem

@@ -1,9 +1,11 @@
 // The precision-generic entry points in long double (one translation unit per
 // precision keeps compile time and memory per unit small).
+#include "veridem/moduli/measure_impl.hpp"
 #include "veridem/protocol/collide_impl.hpp"
 #include "veridem/protocol/run_scene_impl.hpp"
 
 namespace veridem {
 template RunSummary run_scene_in<long double>(const Scene&, const RunOptions&);
 template CollideResult collide_in<long double>(const CollideInput&);
+template ModuliReport measure_moduli_in<long double>(const ModuliRequest&);
 }  // namespace veridem

@@ -40,8 +40,10 @@ template <class T> void write_series(const h5::Node& g, const std::vector<Snapsh
   tensor("fabric", [](const auto& s) { return s.fabric; }, "1");
   scalar("pressure", [](const auto& s) { return s.pressure; }, "Pa");
   scalar("stress_dev", [](const auto& s) { return s.stress_dev; }, "Pa");
+  scalar("stress_dev_signed", [](const auto& s) { return s.stress_dev_signed; }, "Pa");
   scalar("fabric_v", [](const auto& s) { return s.fabric_v; }, "1");
   scalar("fabric_dev", [](const auto& s) { return s.fabric_dev; }, "1");
+  scalar("fabric_dev_signed", [](const auto& s) { return s.fabric_dev_signed; }, "1");
   scalar("strain_v", [](const auto& s) { return s.strain_v; }, "1");
   scalar("strain_dev", [](const auto& s) { return s.strain_dev; }, "1");
   scalar("coordination", [](const auto& s) { return s.coordination; }, "1");
@@ -50,6 +52,7 @@ template <class T> void write_series(const h5::Node& g, const std::vector<Snapsh
   scalar("kinetic_energy", [](const auto& s) { return s.kinetic_energy; }, "J");
   scalar("elastic_energy", [](const auto& s) { return s.elastic_energy; }, "J");
   scalar("dissipation_rate", [](const auto& s) { return s.dissipation_rate; }, "W");
+  scalar("inertial_number", [](const auto& s) { return s.inertial_number; }, "1");
   scalar("contacts", [](const auto& s) { return double(s.contacts); }, "1");
 }
 }  // namespace detail
@@ -64,6 +67,42 @@ template <class T> void write_state(const h5::Node& g, const System<T>& s) {
   write_exact(g, "box_reference_edges", std::vector<T>{b.reference_edges.x(), b.reference_edges.y(), b.reference_edges.z()}, {3});
   write_exact(g, "box_strain", std::vector<T>{b.strain.x(), b.strain.y(), b.strain.z()}, {3});
   write_exact(g, "time", std::vector<T>{s.time}, {});
+}
+
+// The probes of a shear stage: one row per probe (docs/output-format.md).
+template <class T> void write_probes(const h5::Node& g, const std::vector<ProbeRecord<T>>& probes) {
+  const std::size_t n = probes.size();
+  auto column = [&](const char* name, std::size_t width, auto get, const char* units) {
+    std::vector<double> v;
+    for (const auto& p : probes)
+      for (std::size_t k = 0; k < width; ++k) v.push_back(static_cast<double>(get(p, k)));
+    h5::Node d = g.dataset(name, v, width == 1 ? std::vector<std::size_t>{n} : std::vector<std::size_t>{n, width});
+    d.attribute("units", units);
+    return d;
+  };
+  auto moduli = [](const Moduli<T>& m, std::size_t k) { return k == 0 ? m.B : k == 1 ? m.A1 : k == 2 ? m.A2 : m.G; };
+  column("strain_dev", 1, [](const auto& p, std::size_t) { return p.strain_dev; }, "1");
+  column("moduli", 4, [&](const auto& p, std::size_t k) { return moduli(p.result.moduli, k); }, "Pa")
+      .attribute("columns", "B, A1, A2, G (eq. 3; divide by k_star for the paper's units)");
+  column("moduli_hessian", 4, [&](const auto& p, std::size_t k) { return moduli(p.hessian, k); }, "Pa")
+      .attribute("columns", "B, A1, A2, G of the relaxed base state by the Hessian route; NaN: no rigid network");
+  column("pressure", 1, [](const auto& p, std::size_t) { return p.base.pressure; }, "Pa");
+  column("stress_dev", 1, [](const auto& p, std::size_t) { return p.base.stress_dev; }, "Pa");
+  column("stress_dev_signed", 1, [](const auto& p, std::size_t) { return p.base.stress_dev_signed; }, "Pa");
+  column("fabric_v", 1, [](const auto& p, std::size_t) { return p.base.fabric_v; }, "1");
+  column("fabric_dev", 1, [](const auto& p, std::size_t) { return p.base.fabric_dev; }, "1");
+  column("fabric_dev_signed", 1, [](const auto& p, std::size_t) { return p.base.fabric_dev_signed; }, "1");
+  column("coordination", 1, [](const auto& p, std::size_t) { return p.base.coordination; }, "1");
+  column("coordination_nonrattler", 1, [](const auto& p, std::size_t) { return p.base.coordination_nonrattler; }, "1");
+  column("volume_fraction", 1, [](const auto& p, std::size_t) { return p.base.volume_fraction; }, "1");
+  column("contacts_opened", 2, [](const auto& p, std::size_t k) { return double(p.result.modes[k].opened); }, "1");
+  column("contacts_closed", 2, [](const auto& p, std::size_t k) { return double(p.result.modes[k].closed); }, "1");
+  column("relaxed", 1, [](const auto& p, std::size_t) { return double(p.result.relaxed()); }, "1");
+  column("relaxation_steps", 3, [](const auto& p, std::size_t k) {
+    return double(k == 0 ? p.result.base_relaxation.steps : p.result.modes[k - 1].relaxation.steps);
+  }, "1").attribute("columns", "base, volumetric, deviatoric");
+  const h5::Node states = g.group("base_states");
+  for (std::size_t k = 0; k < n; ++k) write_state(states.group(std::to_string(k)), probes[k].result.base);
 }
 
 template <class T>
@@ -88,6 +127,7 @@ void write_run(const std::string& path, const Scene& scene, const std::vector<St
     g.attribute("steps", std::vector<long long>{static_cast<long long>(r.steps)});
     detail::write_series(g.group("series"), r.series);
     write_state(g.group("state"), r.final_state);
+    if (!r.probes.empty()) write_probes(g.group("probes"), r.probes);
   }
   file.commit();
 }

@@ -10,7 +10,9 @@
 
 #include "veridem/contact/forces.hpp"
 
+#include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace veridem {
@@ -49,20 +51,14 @@ ContactSums<T> contact_sums(const System<T>& s, const CellList<T>& cells, const 
 
 // Rattlers: particles with fewer than 4 contacts (a frictionless sphere needs
 // d + 1 = 4 to be in stable equilibrium), removed repeatedly, since removing
-// one lowers its partners' counts.  Returns the number of contacts among the
-// remaining particles and how many particles remain.
-template <class T> struct NonRattlers {
-  std::size_t particles = 0;
-  std::size_t contacts = 0;
-};
-
-template <class Model, class T>
-NonRattlers<T> remove_rattlers(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p) {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for_each_contact<Model>(s, cells, p, [&](std::size_t i, std::size_t j, auto&&...) { pairs.emplace_back(i, j); });
-  std::vector<int> count(s.particles.size(), 0);
+// one lowers its partners' counts.  rattler_flags marks them, given the
+// contact pairs (i, j); remove_rattlers returns the number of contacts among
+// the remaining particles and how many particles remain.
+inline std::vector<bool> rattler_flags(std::size_t particles,
+                                       const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+  std::vector<int> count(particles, 0);
   for (auto [i, j] : pairs) ++count[i], ++count[j];
-  std::vector<bool> rattler(s.particles.size(), false);
+  std::vector<bool> rattler(particles, false);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < count.size(); ++i)
@@ -72,6 +68,31 @@ NonRattlers<T> remove_rattlers(const System<T>& s, const CellList<T>& cells, con
     for (auto [i, j] : pairs)
       if (!rattler[i] && !rattler[j]) ++count[i], ++count[j];
   }
+  return rattler;
+}
+
+template <class Model, class T>
+std::vector<std::pair<std::size_t, std::size_t>> contact_pairs(const System<T>& s, const CellList<T>& cells,
+                                                               const typename Model::template Params<T>& p) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for_each_contact<Model>(s, cells, p, [&](std::size_t i, std::size_t j, auto&&...) { pairs.emplace_back(i, j); });
+  return pairs;
+}
+
+template <class Model, class T>
+std::vector<bool> rattler_flags(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p) {
+  return rattler_flags(s.particles.size(), contact_pairs<Model>(s, cells, p));
+}
+
+template <class T> struct NonRattlers {
+  std::size_t particles = 0;
+  std::size_t contacts = 0;
+};
+
+template <class Model, class T>
+NonRattlers<T> remove_rattlers(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p) {
+  const auto pairs = contact_pairs<Model>(s, cells, p);
+  const std::vector<bool> rattler = rattler_flags(s.particles.size(), pairs);
   NonRattlers<T> result;
   for (auto [i, j] : pairs) result.contacts += (!rattler[i] && !rattler[j]);
   for (bool r : rattler) result.particles += !r;

@@ -4,12 +4,15 @@
 
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/io/run_writer.hpp"
+#include "veridem/io/state_reader.hpp"
 #include "veridem/protocol/initial_state.hpp"
 #include "veridem/protocol/run_scene.hpp"
 #include "veridem/protocol/stages.hpp"
 #include "veridem/scene/model_params.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <stdexcept>
 
 namespace veridem {
 
@@ -17,9 +20,9 @@ template <class T> Snapshot<double> to_double(const Snapshot<T>& s) {
   auto d = [](const auto& x) { return static_cast<double>(x); };
   return {d(s.time), s.strain.template cast<double>(), s.edges.template cast<double>(), d(s.volume_fraction),
           s.stress.template cast<double>(), s.fabric.template cast<double>(), d(s.pressure), d(s.stress_dev),
-          d(s.fabric_v), d(s.fabric_dev), d(s.strain_v), d(s.strain_dev), d(s.coordination),
-          d(s.coordination_nonrattler), d(s.rattler_fraction), d(s.kinetic_energy), d(s.elastic_energy),
-          d(s.dissipation_rate), s.contacts};
+          d(s.stress_dev_signed), d(s.fabric_v), d(s.fabric_dev), d(s.fabric_dev_signed), d(s.strain_v),
+          d(s.strain_dev), d(s.coordination), d(s.coordination_nonrattler), d(s.rattler_fraction),
+          d(s.kinetic_energy), d(s.elastic_energy), d(s.dissipation_rate), d(s.inertial_number), s.contacts};
 }
 
 // dt from the scene: seconds, or t_c of two of the smallest spheres / divisor
@@ -45,20 +48,55 @@ template <class T> T nominal_mean_radius(const Scene& scene, const Particles<T>&
   return sum / T(p.size());
 }
 
-template <class M, class T> RunSummary run_model(const Scene& scene, const RunOptions& options) {
+// A [start] file path is relative to the scene file's directory.
+inline std::string start_file(const Scene& scene) {
+  const std::filesystem::path file(scene.start->file);
+  return file.is_absolute() ? file.string() : (std::filesystem::path(scene.path).parent_path() / file).string();
+}
+
+// The initial system, dt and k* of a run: from the scene, or from the state
+// it starts from (then dt and k* are the file's unless [time_step] is given).
+template <class T> struct Start {
+  System<T> system;
+  T dt, k_star;
+};
+
+template <class T> Start<T> starting_point(const Scene& scene) {
+  const T k = scene.effect("linear_spring")->parameters.at("k").as<T>();
+  if (scene.start) {
+    const std::string file = start_file(scene);
+    Start<T> s{read_state<T>(file, scene.start->stage), T(0), T(0)};
+    s.system.box.strain_rate = Vec3<T>::Zero();
+    const h5::InputFile run = open_run_file(file);
+    s.dt = scene.time_step.seconds || scene.time_step.tc_divisor ? time_step(scene, s.system.particles)
+                                                                  : from_decimal<T>(run.read_string_attribute("/", "dt"));
+    s.k_star = T(run.read_float64_attribute("/", "k_star"));
+    const T m_min = *std::min_element(s.system.particles.mass.begin(), s.system.particles.mass.end());
+    if (!(s.dt < verlet_stability_limit(m_min / 2, k)))
+      throw std::invalid_argument(scene.path + ": the time step " + to_decimal(s.dt) +
+                                  " s exceeds the stability limit 2/omega0 of the lightest pair in " + file);
+    return s;
+  }
   RandomStream random(scene.seed);
-  System<T> system = initial_system<T>(scene, random);
+  Start<T> s{initial_system<T>(scene, random), T(0), T(0)};
   const Stage& first = scene.stages.front();
   if (first.kind == StageKind::randomise) {
-    randomise_positions(system, random);
-    randomise_velocities(system, random, first.at("speed").as<T>());
+    randomise_positions(s.system, random);
+    randomise_velocities(s.system, random, first.at("speed").as<T>());
   }
-  const T dt = time_step(scene, system.particles);
-  const T k = scene.effect("linear_spring")->parameters.at("k").as<T>();
-  const T k_star = k / (2 * nominal_mean_radius(scene, system.particles));
-  Simulation<M, T> sim(std::move(system), model_params<M, T>(scene), dt);
+  s.dt = time_step(scene, s.system.particles);
+  s.k_star = k / (2 * nominal_mean_radius(scene, s.system.particles));
+  return s;
+}
+
+template <class M, class T> RunSummary run_model(const Scene& scene, const RunOptions& options) {
+  Start<T> start = starting_point<T>(scene);
+  const T dt = start.dt, k_star = start.k_star;
+  Simulation<M, T> sim(std::move(start.system), model_params<M, T>(scene), dt);
   Progress progress(options.progress);
-  StageRunner<M, T> runner(sim, scene.output.sample_every, progress);
+  const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
+                                {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>()}};
+  StageRunner<M, T> runner(sim, scene.output.sample_every, probes, progress);
   std::vector<StageRecord<T>> records;
   for (std::size_t i = 0; i < scene.stages.size(); ++i) records.push_back(runner.run(scene.stages[i], i + 1));
   if (!options.output_file.empty()) write_run(options.output_file, scene, records, dt, k_star);

@@ -7,13 +7,19 @@
 //              (done before the first force evaluation), then `duration` s
 //   compress   isotropic strain rate to reach `volume_fraction` exactly
 //              (to round-off): compression or decompression
-//   relax      fixed box until E_kin <= kinetic_to_elastic * E_el, checked
-//              every sample, or `max_duration`
+//   relax      fixed box until in equilibrium, checked every sample, or
+//              `max_duration`: with `unbalanced_force` = tau by the criterion
+//              of protocol/relax_to_equilibrium.hpp, else until
+//              E_kin <= kinetic_to_elastic * E_el (default 1e-8)
 //   shear      volume-conserving pure shear, rate tensor strain_rate*(1,0,-1),
-//              until eps_dev (eq. 1) grew by `deviatoric_strain`
+//              until eps_dev (eq. 1) grew by `deviatoric_strain`; with
+//              `probe_every`, the moduli are probed (moduli/probe.hpp) on a
+//              copy of the state at eps_dev = 0, probe_every, 2 probe_every, ...
 //   run        fixed box for `duration` s
 #pragma once
 
+#include "veridem/moduli/linear_response.hpp"
+#include "veridem/moduli/probe.hpp"
 #include "veridem/observables/snapshot.hpp"
 #include "veridem/protocol/progress.hpp"
 #include "veridem/scene/scene.hpp"
@@ -24,18 +30,30 @@
 
 namespace veridem {
 
+// One probe along a shear path: where, the relaxed state it started from,
+// what the strain steps measured, and the Hessian route's tangent moduli of
+// the same relaxed state (NaN, with the reason, where it has no rigid network).
+template <class T> struct ProbeRecord {
+  T strain_dev;            // eps_dev (eq. 1) of the path when the probe was taken
+  Snapshot<T> base;        // observables of the relaxed base state
+  ProbeResult<T> result;
+  Moduli<T> hessian;
+  std::string hessian_error;  // empty when the Hessian route succeeded
+};
+
 template <class T> struct StageRecord {
   std::string name;                 // "1_compress", ...
   std::vector<Snapshot<T>> series;  // sampled every output.sample_every steps, plus first and last
   System<T> final_state;
   std::size_t steps = 0;
   std::string outcome;              // how the stage ended, in words
+  std::vector<ProbeRecord<T>> probes;  // shear stages with probe_every
 };
 
 template <class Model, class T> class StageRunner {
  public:
-  StageRunner(Simulation<Model, T>& sim, std::size_t sample_every, Progress& progress)
-      : sim_(sim), sample_every_(sample_every), progress_(progress) {}
+  StageRunner(Simulation<Model, T>& sim, std::size_t sample_every, const ProbeSettings<T>& probes, Progress& progress)
+      : sim_(sim), sample_every_(sample_every), probe_settings_(probes), progress_(progress) {}
 
   StageRecord<T> run(const Stage& stage, std::size_t index) {
     StageRecord<T> record;
@@ -44,11 +62,11 @@ template <class Model, class T> class StageRunner {
       case StageKind::randomise:
       case StageKind::run: fixed_box(record, stage.at("duration").as<T>()); break;
       case StageKind::compress: compress(record, stage.at("volume_fraction").as<T>(), stage.at("strain_rate").as<T>()); break;
-      case StageKind::relax:
-        relax(record, stage.at("max_duration").as<T>(),
-              stage.has("kinetic_to_elastic") ? stage.at("kinetic_to_elastic").as<T>() : T(1) / 100000000);
+      case StageKind::relax: relax(record, stage); break;
+      case StageKind::shear:
+        shear(record, stage.at("strain_rate").as<T>(), stage.at("deviatoric_strain").as<T>(),
+              stage.has("probe_every") ? stage.at("probe_every").as<T>() : T(0));
         break;
-      case StageKind::shear: shear(record, stage.at("strain_rate").as<T>(), stage.at("deviatoric_strain").as<T>()); break;
     }
     record.final_state = sim_.system();
     return record;
@@ -61,16 +79,20 @@ template <class Model, class T> class StageRunner {
   }
 
   // Integrates `steps` steps at the given strain rate, sampling; `done`
-  // (called at each sample) may end the stage early.
-  template <class Done> void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, Done&& done) {
+  // (called at each sample) may end the stage early; `before_step(step)`
+  // runs before each step and once after the last.
+  template <class Done, class BeforeStep>
+  void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, Done&& done, BeforeStep&& before_step) {
     progress_.begin_stage(record.name, steps);
     sim_.set_strain_rate(rate);
     record.series.push_back(snapshot(sim_));
     std::size_t step = 0;
     bool finished = false;
     while (step < steps && !finished) {
+      before_step(step);
       sim_.step();
       ++step;
+      if (step == steps) before_step(step);
       progress_.update(step, double(sim_.system().time));
       if (step % sample_every_ == 0 || step == steps) {
         record.series.push_back(snapshot(sim_));
@@ -80,6 +102,9 @@ template <class Model, class T> class StageRunner {
     sim_.set_strain_rate(Vec3<T>::Zero());
     record.steps = step;
     progress_.end_stage();
+  }
+  template <class Done> void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, Done&& done) {
+    integrate(record, steps, rate, std::forward<Done>(done), [](std::size_t) {});
   }
 
   void fixed_box(StageRecord<T>& record, const T& duration) {
@@ -100,28 +125,67 @@ template <class Model, class T> class StageRunner {
     record.outcome = "volume fraction " + to_decimal(record.series.back().volume_fraction);
   }
 
-  void relax(StageRecord<T>& record, const T& max_duration, const T& ratio) {
+  void relax(StageRecord<T>& record, const Stage& stage) {
+    const std::size_t steps = steps_for(stage.at("max_duration").as<T>());
     bool relaxed = false;
-    integrate(record, steps_for(max_duration), Vec3<T>::Zero(), [&](const Snapshot<T>& s) {
-      relaxed = s.elastic_energy > 0 && s.kinetic_energy <= ratio * s.elastic_energy;
-      return relaxed;
-    });
-    record.outcome = relaxed ? "relaxed: E_kin <= " + to_decimal(ratio) + " E_el" : "max_duration reached before E_kin <= " + to_decimal(ratio) + " E_el";
+    std::string criterion;
+    if (stage.has("unbalanced_force")) {
+      const T tau = stage.at("unbalanced_force").as<T>();
+      criterion = "unbalanced force <= " + to_decimal(tau) + " and E_kin <= tau^2 E_el";
+      integrate(record, steps, Vec3<T>::Zero(), [&](const Snapshot<T>&) { return relaxed = in_equilibrium(force_balance(sim_), tau); });
+    } else {
+      const T ratio = stage.has("kinetic_to_elastic") ? stage.at("kinetic_to_elastic").as<T>() : T(1) / 100000000;
+      criterion = "E_kin <= " + to_decimal(ratio) + " E_el";
+      integrate(record, steps, Vec3<T>::Zero(), [&](const Snapshot<T>& s) {
+        return relaxed = s.elastic_energy > 0 && s.kinetic_energy <= ratio * s.elastic_energy;
+      });
+    }
+    record.outcome = (relaxed ? "relaxed: " : "max_duration reached before ") + criterion;
   }
 
-  // Pure shear E_dot = rate (1, 0, -1): eps_dev (eq. 1) grows by sqrt(3)|rate| per second.
-  void shear(StageRecord<T>& record, const T& rate, const T& deviatoric) {
+  // Pure shear E_dot = rate (1, 0, -1): eps_dev (eq. 1) grows by sqrt(3)|rate|
+  // per second, so by deviatoric/steps per step; probe k is taken before the
+  // step at which k * probe_every is reached (rounded to the nearest step).
+  void shear(StageRecord<T>& record, const T& rate, const T& deviatoric, const T& probe_every) {
     using std::abs;
+    using std::round;
     using std::sqrt;
     const T amplitude = deviatoric / sqrt(T(3));
     const std::size_t steps = std::max<std::size_t>(1, steps_for(amplitude / abs(rate)));
     const T per_second = (rate > 0 ? amplitude : -amplitude) / (T(steps) * sim_.dt());
-    integrate(record, steps, Vec3<T>(per_second, T(0), -per_second), [](const Snapshot<T>&) { return false; });
+    // probes k = 0 .. count-1 (the slack absorbs the rounding of e.g. 3 * 0.1 > 0.3)
+    using std::floor;
+    const std::size_t count =
+        probe_every > 0 ? static_cast<std::size_t>(floor(deviatoric / probe_every * (1 + 8 * std::numeric_limits<T>::epsilon()))) + 1 : 0;
+    std::size_t next = 0;
+    auto maybe_probe = [&](std::size_t step) {
+      while (next < count && static_cast<std::size_t>(round(T(next) * probe_every / deviatoric * T(steps))) == step) {
+        record.probes.push_back(probe_here());
+        ++next;
+      }
+    };
+    integrate(record, steps, Vec3<T>(per_second, T(0), -per_second), [](const Snapshot<T>&) { return false; }, maybe_probe);
     record.outcome = "eps_dev " + to_decimal(record.series.back().strain_dev);
+    if (!record.probes.empty()) record.outcome += ", " + std::to_string(record.probes.size()) + " probes";
+  }
+
+  ProbeRecord<T> probe_here() {
+    ProbeRecord<T> p{snapshot(sim_).strain_dev, {}, probe_moduli<Model>(sim_.system(), sim_.params(), sim_.dt(), probe_settings_), {}, {}};
+    Simulation<Model, T> base(p.result.base, sim_.params(), sim_.dt());
+    p.base = snapshot(base);
+    try {
+      p.hessian = hessian_moduli<Model>(base.system(), base.cells(), base.params());
+    } catch (const std::runtime_error& e) {  // a gas or a floppy network: no tangent moduli
+      const T nan = std::numeric_limits<T>::quiet_NaN();
+      p.hessian = {nan, nan, nan, nan};
+      p.hessian_error = e.what();
+    }
+    return p;
   }
 
   Simulation<Model, T>& sim_;
   std::size_t sample_every_;
+  ProbeSettings<T> probe_settings_;
   Progress& progress_;
 };
 

@@ -104,7 +104,10 @@ void fraction(const Reader& r, const Number& n, const std::string& key) {
   require(r, n, n.value > 0 && n.value < 1, key, "a volume fraction must lie in (0, 1)");
 }
 
-constexpr std::string_view top_keys[] = {"seed", "precision", "particles", "box", "effects", "time_step", "stages", "output"};
+constexpr std::string_view top_keys[] = {"seed",      "precision", "start",  "particles", "box",
+                                         "effects",   "time_step", "probes", "stages",    "output"};
+constexpr std::string_view start_keys[] = {"file", "stage"};
+constexpr std::string_view probe_keys[] = {"amplitude", "unbalanced_force", "max_duration"};
 constexpr std::string_view particle_keys[] = {"count", "density", "radius", "list"};
 constexpr std::string_view radius_keys[] = {"distribution", "mean", "width_ratio"};
 constexpr std::string_view listed_particle_keys[] = {"position", "velocity", "radius"};
@@ -124,8 +127,10 @@ void nonzero(const Reader& r, const Number& n, const std::string& key) { require
 const std::vector<StageKey>& stage_keys(StageKind kind) {
   static const std::vector<StageKey> randomise{{"speed", true, positive}, {"duration", true, positive}};
   static const std::vector<StageKey> compress{{"volume_fraction", true, fraction}, {"strain_rate", true, positive}};
-  static const std::vector<StageKey> relax{{"max_duration", true, positive}, {"kinetic_to_elastic", false, positive}};
-  static const std::vector<StageKey> shear{{"strain_rate", true, nonzero}, {"deviatoric_strain", true, positive}};
+  static const std::vector<StageKey> relax{
+      {"max_duration", true, positive}, {"kinetic_to_elastic", false, positive}, {"unbalanced_force", false, positive}};
+  static const std::vector<StageKey> shear{
+      {"strain_rate", true, nonzero}, {"deviatoric_strain", true, positive}, {"probe_every", false, positive}};
   static const std::vector<StageKey> run{{"duration", true, positive}};
   switch (kind) {
     case StageKind::randomise: return randomise;
@@ -287,6 +292,7 @@ void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at
   const toml::node* seconds = t.get("seconds");
   const toml::node* divisor = t.get("tc_divisor");
   if (!seconds == !divisor) r.fail(at, "[time_step] needs exactly one of 'seconds' or 'tc_divisor' (dt = t_c / tc_divisor)");
+  const bool particles_known = !scene.start;  // with [start] they are in the state file: checked when the run starts
   double r_min = std::numeric_limits<double>::infinity();
   if (scene.particles.radius) {
     const double mean = scene.particles.radius->mean.value, w = scene.particles.radius->width_ratio.value;
@@ -308,16 +314,39 @@ void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at
     scene.time_step.tc_divisor = r.number(*divisor, "tc_divisor");
     positive(r, *scene.time_step.tc_divisor, "tc_divisor");
     const double t_c = contact_duration(m_red, k, gamma);
-    if (std::isnan(t_c))
+    if (particles_known && std::isnan(t_c))
       r.fail(*divisor, "'tc_divisor': the smallest pair is over-damped, so it has no contact time; give 'seconds'");
     dt = t_c / scene.time_step.tc_divisor->value;
   }
-  if (!(dt < limit)) {
+  if (particles_known && !(dt < limit)) {
     std::ostringstream m;
     m << "the time step " << dt << " s exceeds the stability limit 2/omega0 = " << limit
       << " s of the stiffest pair (two spheres of radius " << r_min << " m)";
     r.fail(seconds ? r.place(*seconds) : r.place(*divisor), m.str());
   }
+}
+
+void read_start(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
+  r.only_keys(t, "[start]", start_keys);
+  const toml::node* file = t.get("file");
+  if (!file) r.fail(at, "missing key 'file' in [start] (a veridem run file with saved states)");
+  StartSpec start{r.string(*file, "file"), "", at};
+  if (const toml::node* stage = t.get("stage")) start.stage = r.string(*stage, "stage");
+  scene.start = start;
+}
+
+void read_probes(const Reader& r, const toml::table& t, Scene& scene) {
+  r.only_keys(t, "[probes]", probe_keys);
+  auto read = [&](const char* key, Number& into) {
+    if (const toml::node* n = t.get(key)) {
+      into = r.number(*n, key);
+      if (std::string(key) != "amplitude") positive(r, into, key);
+      else require(r, into, into.value != 0 && std::abs(into.value) < 0.1, key, "the strain step must be nonzero and small (|e| < 0.1)");
+    }
+  };
+  read("amplitude", scene.probes.amplitude);
+  read("unbalanced_force", scene.probes.unbalanced_force);
+  read("max_duration", scene.probes.max_duration);
 }
 
 void read_output(const Reader& r, const toml::table& t, Scene& scene) {
@@ -370,14 +399,28 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     if (!n) r.fail(top, std::string("missing section [") + key + "]");
     return r.table(*n, key);
   };
-  read_particles(r, section("particles"), r.place(*root.get("particles")), scene);
-  read_box(r, section("box"), r.place(*root.get("box")), scene);
+  if (const toml::node* start = root.get("start")) {
+    read_start(r, r.table(*start, "start"), r.place(*start), scene);
+    for (const char* key : {"particles", "box"})
+      if (const toml::node* n = root.get(key))
+        r.fail(*n, std::string("[") + key + "] cannot be given with [start]: the particles and box come from the state file");
+  } else {
+    read_particles(r, section("particles"), r.place(*root.get("particles")), scene);
+    read_box(r, section("box"), r.place(*root.get("box")), scene);
+  }
   read_effects(r, section("effects"), r.place(*root.get("effects")), scene);
-  read_time_step(r, section("time_step"), r.place(*root.get("time_step")), scene);
+  if (!scene.start || root.get("time_step"))
+    read_time_step(r, section("time_step"), r.place(*root.get("time_step")), scene);
+  if (const toml::node* probes = root.get("probes")) read_probes(r, r.table(*probes, "probes"), scene);
   const toml::node* stages = root.get("stages");
   if (!stages) r.fail(top, "missing [[stages]]: a scene needs at least one stage");
   read_stages(r, *stages, scene);
   if (const toml::node* out = root.get("output")) read_output(r, r.table(*out, "output"), scene);
+  if (scene.start) {
+    for (const Stage& st : scene.stages)
+      if (st.kind == StageKind::randomise) r.fail(st.where, "a scene with [start] cannot randomise: it continues a saved state");
+    return scene;
+  }
   const bool placed = !scene.particles.list.empty();
   const bool randomised = scene.stages.front().kind == StageKind::randomise;
   if (!placed && !randomised)

@@ -82,6 +82,22 @@ struct Stage {
   bool has(const std::string& key) const { return values.count(key) != 0; }
 };
 
+// A scene may start from a state saved by an earlier run instead of
+// [particles] and [box]: particles, box and time come from the file.
+struct StartSpec {
+  std::string file;   // a veridem run file; relative paths are relative to the scene file
+  std::string stage;  // its stage name, e.g. "9_compress"; empty: the last stage
+  SourcePlace where;
+};
+
+// How moduli are measured (moduli/probe.hpp): by shear stages with
+// 'probe_every' and by `veridem moduli`.  Defaults in docs/scenes.md.
+struct ProbeSpec {
+  Number amplitude{"1e-6", 1e-6, {}};         // e, compression positive
+  Number unbalanced_force{"1e-9", 1e-9, {}};  // relaxation criterion tau
+  Number max_duration{"0.01", 0.01, {}};      // [s] per relaxation
+};
+
 struct OutputSpec {
   std::string file;            // may be empty: then only the printed summary
   std::size_t sample_every = 1000;  // steps between time-series samples
@@ -92,12 +108,14 @@ struct Scene {
   std::string source_text;  // stored verbatim in every output file
   std::uint64_t seed = 1;
   Precision precision = Precision::double_;
+  std::optional<StartSpec> start;  // set: no [particles] or [box]
   ParticleSpec particles;
   BoxSpec box;
   std::vector<EffectSpec> effects;
   std::string contact_end = "overlap";
   std::size_t model_index = 0;  // into Registry (contact/law_registry.hpp)
-  TimeStepSpec time_step;
+  TimeStepSpec time_step;  // with [start] and no [time_step]: the file's dt
+  ProbeSpec probes;
   std::vector<Stage> stages;
   OutputSpec output;
 

@@ -1,0 +1,102 @@
+// veridem moduli STATE.h5 | --lattice fcc|sc: the four moduli of eq. (3),
+// normalised by k* = k / (2 <r>).
+#include "veridem/cli/commands.hpp"
+#include "veridem/moduli/measure.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace veridem::cli {
+namespace {
+
+struct ModuliArgs {
+  ModuliRequest request;
+  std::string route = "probe", precision = "double";
+  bool json = false;
+};
+
+void print_json(const ModuliReport& r) {
+  std::printf("{\"source\": \"%s\", \"precision\": \"%s\", \"route\": \"%s\", \"k_star\": %.17g, \"B\": %.17g, "
+              "\"A1\": %.17g, \"A2\": %.17g, \"G\": %.17g, \"particles\": %zu, \"contacts\": %zu",
+              r.source.c_str(), r.precision.c_str(), r.route.c_str(), r.k_star, r.B, r.A1, r.A2, r.G, r.particles,
+              r.contacts);
+  if (r.route == "probe")
+    std::printf(", \"amplitude\": %.17g, \"unbalanced_force\": %.17g, \"relaxed\": %s, \"contacts_opened\": [%zu, %zu], "
+                "\"contacts_closed\": [%zu, %zu], \"relaxation_steps\": [%zu, %zu, %zu]",
+                r.amplitude, r.unbalanced_force, r.relaxed ? "true" : "false", r.opened[0], r.opened[1], r.closed[0],
+                r.closed[1], r.relaxation_steps[0], r.relaxation_steps[1], r.relaxation_steps[2]);
+  else
+    std::printf(", \"rattlers\": %zu, \"residual\": %.17g", r.rattlers, r.residual);
+  std::printf("}\n");
+}
+
+void print_text(const ModuliReport& r) {
+  std::printf("%s, %s precision, %s route\n", r.source.c_str(), r.precision.c_str(), r.route.c_str());
+  std::printf("  B/k* = %.10g   A1/k* = %.10g   A2/k* = %.10g   G/k* = %.10g   (k* = %.6g Pa)\n", r.B, r.A1, r.A2, r.G,
+              r.k_star);
+  if (r.route == "probe") {
+    std::printf("  amplitude %g, relaxed to unbalanced force <= %g: %s (steps: base %zu, volumetric %zu, deviatoric %zu)\n",
+                r.amplitude, r.unbalanced_force, r.relaxed ? "yes" : "NO", r.relaxation_steps[0], r.relaxation_steps[1],
+                r.relaxation_steps[2]);
+    std::printf("  %zu contacts; opened/closed by the volumetric probe %zu/%zu, by the deviatoric probe %zu/%zu\n",
+                r.contacts, r.opened[0], r.closed[0], r.opened[1], r.closed[1]);
+  } else {
+    std::printf("  %zu contacts among %zu particles, %zu rattlers left out, solve residual %.2e\n", r.contacts,
+                r.particles - r.rattlers, r.rattlers, r.residual);
+  }
+}
+
+}  // namespace
+
+Command add_moduli_command(CLI::App& app) {
+  auto a = std::make_shared<ModuliArgs>();
+  ModuliRequest& q = a->request;
+  CLI::App* c = app.add_subcommand("moduli", "Measure the moduli B, A1, A2, G (paper eq. 3, normalised by k*) of a saved "
+                                             "state or of an ideal lattice, by strain probes or by the Hessian.");
+  c->footer("Examples:\n"
+            "  veridem moduli default.h5                       the last state of a run, probe route\n"
+            "  veridem moduli default.h5 --stage 4_relax --route hessian --json\n"
+            "  veridem moduli --lattice fcc --overlap 0.01 --precision float128 --json");
+  c->add_option("state", q.state_file, "A veridem run file (HDF5)")->check(CLI::ExistingFile);
+  c->add_option("--stage", q.stage, "Which stage's final state (default: the last)");
+  c->add_option("--lattice", q.lattice, "Build an ideal lattice of 1 mm spheres instead: fcc or sc")
+      ->check(CLI::IsMember({"fcc", "sc"}));
+  c->add_option("--overlap", q.overlap, "Lattice contact overlap / diameter")->capture_default_str();
+  c->add_option("--cells", q.cells, "Lattice cubes per edge")->capture_default_str()->check(CLI::Range(1, 50));
+  c->add_option("--precision", a->precision, "Lattice precision: float, double, long_double, float128, bin50")
+      ->check(CLI::IsMember({"float", "double", "long_double", "float128", "bin50"}))
+      ->capture_default_str();
+  c->add_option("--route", a->route, "probe (strain steps, relaxed) or hessian (linear response)")
+      ->check(CLI::IsMember({"probe", "hessian"}))
+      ->capture_default_str();
+  c->add_option("--amplitude", q.amplitude, "Probe strain amplitude, compression positive (default: the scene's [probes], 1e-6)");
+  c->add_option("--unbalanced-force", q.unbalanced_force, "Relaxation criterion tau (default: the scene's, 1e-9)");
+  c->add_option("--max-duration", q.max_duration, "Longest relaxation [s] (default: the scene's, 0.01)");
+  c->add_flag("--json", a->json, "Print one JSON object (keys B, A1, A2, G, ...)");
+  return [a, c]() {
+    if (a->request.state_file.empty() == a->request.lattice.empty()) {
+      std::fprintf(stderr, "veridem moduli: give either a state file or --lattice fcc|sc\n");
+      return 2;
+    }
+    for (std::size_t p = 0; p < std::size(precision_names); ++p)
+      if (precision_names[p] == a->precision) a->request.precision = static_cast<Precision>(p);
+    a->request.route = a->route == "hessian" ? ModuliRoute::hessian : ModuliRoute::probe;
+    ModuliReport r;
+    try {
+      r = measure_moduli(a->request);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "veridem moduli: %s\n", e.what());
+      return 2;
+    }
+    if (a->json) print_json(r);
+    else print_text(r);
+    if (!r.relaxed) {
+      std::fprintf(stderr, "veridem moduli: a relaxation reached --max-duration before equilibrium; the moduli are not reliable\n");
+      return 3;
+    }
+    return 0;
+  };
+}
+
+}  // namespace veridem::cli

@@ -1,0 +1,50 @@
+// `veridem moduli`: the four moduli of a saved state or of an ideal lattice
+// built in place, by the probe route (moduli/probe.hpp) or the Hessian route
+// (moduli/linear_response.hpp).  Inputs are decimal strings, read exactly in
+// the precision of the measurement.
+#pragma once
+
+#include "veridem/precision.hpp"
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+namespace veridem {
+
+enum class ModuliRoute { probe, hessian };
+
+struct ModuliRequest {
+  // Either a saved state (a run file and one of its stages; empty: the last) ...
+  std::string state_file, stage;
+  // ... or a lattice: "fcc" or "sc" of 1 mm spheres (paper's k, gamma, gamma_b
+  // and density), each contact overlapping by overlap * 2 R.
+  std::string lattice, overlap = "0.01";
+  int cells = 3;                   // lattice cubes per edge
+  Precision precision = Precision::double_;  // lattices only; a state is measured in its file's precision
+  ModuliRoute route = ModuliRoute::probe;
+  std::string amplitude, unbalanced_force, max_duration;  // empty: the scene's [probes] (or its defaults)
+};
+
+struct ModuliReport {
+  std::string source, precision, route;
+  double k_star = 0;                  // [Pa]; B, A1, A2, G below are divided by it
+  double B = 0, A1 = 0, A2 = 0, G = 0;
+  std::size_t particles = 0, contacts = 0;
+  // probe route
+  double amplitude = 0, unbalanced_force = 0;
+  bool relaxed = true;
+  std::array<std::size_t, 2> opened{}, closed{};        // volumetric, deviatoric
+  std::array<std::size_t, 3> relaxation_steps{};        // base, volumetric, deviatoric
+  // Hessian route
+  std::size_t rattlers = 0;
+  double residual = 0;
+};
+
+// Throws std::invalid_argument for a bad request and std::runtime_error for
+// an unreadable file.
+ModuliReport measure_moduli(const ModuliRequest& request);
+
+template <class T> ModuliReport measure_moduli_in(const ModuliRequest& request);
+
+}  // namespace veridem

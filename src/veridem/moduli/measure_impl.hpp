@@ -1,0 +1,123 @@
+// The body of measure_moduli_in<T>; included only by the per-precision
+// instantiation files.
+#pragma once
+
+#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/pair_timescales.hpp"
+#include "veridem/io/state_reader.hpp"
+#include "veridem/moduli/linear_response.hpp"
+#include "veridem/moduli/measure.hpp"
+#include "veridem/moduli/probe.hpp"
+#include "veridem/protocol/lattice.hpp"
+#include "veridem/scene/model_params.hpp"
+
+#include <stdexcept>
+
+namespace veridem {
+
+namespace detail {
+
+template <class T> T decimal_option(const std::string& text, const std::string& fallback, const char* option) {
+  const std::string& chosen = text.empty() ? fallback : text;
+  try {
+    return from_decimal<T>(chosen);
+  } catch (const std::exception&) {
+    throw std::invalid_argument(std::string(option) + ": '" + chosen + "' is not a number");
+  }
+}
+
+// What a measurement needs, whatever its source.
+template <class M, class T> struct ModuliInput {
+  System<T> system;
+  typename M::template Params<T> params;
+  T dt, k_star;
+  ProbeSettings<T> probe;
+};
+
+template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, ModuliRoute route) {
+  using std::abs;
+  ModuliReport r;
+  r.precision = precision_name<T>();
+  r.k_star = static_cast<double>(in.k_star);
+  r.particles = in.system.particles.size();
+  auto set = [&](const Moduli<T>& m) {
+    r.B = double(m.B / in.k_star), r.A1 = double(m.A1 / in.k_star), r.A2 = double(m.A2 / in.k_star), r.G = double(m.G / in.k_star);
+  };
+  if (route == ModuliRoute::hessian) {
+    r.route = "hessian";
+    Simulation<M, T> sim(in.system, in.params, in.dt);
+    const LinearResponse<T> lr = linear_response<M>(sim.system(), sim.cells(), sim.params());
+    set(moduli_from_responses(lr.d_stress[0], lr.d_stress[1]));
+    r.contacts = lr.contacts;
+    r.rattlers = lr.rattlers;
+    r.residual = double(lr.residual);
+    return r;
+  }
+  r.route = "probe";
+  if (!(in.probe.amplitude != 0) || !(abs(in.probe.amplitude) < T(1) / 10))
+    throw std::invalid_argument("--amplitude must be nonzero and below 0.1 in magnitude");
+  if (!(in.probe.equilibrium.unbalanced_force > 0)) throw std::invalid_argument("--unbalanced-force must be > 0");
+  if (!(in.probe.equilibrium.max_duration > 0)) throw std::invalid_argument("--max-duration must be > 0");
+  const ProbeResult<T> p = probe_moduli<M>(in.system, in.params, in.dt, in.probe);
+  set(p.moduli);
+  r.amplitude = double(in.probe.amplitude);
+  r.unbalanced_force = double(in.probe.equilibrium.unbalanced_force);
+  r.contacts = p.base_contacts;
+  r.relaxed = p.relaxed();
+  r.relaxation_steps = {p.base_relaxation.steps, p.modes[0].relaxation.steps, p.modes[1].relaxation.steps};
+  for (int k = 0; k < 2; ++k) r.opened[k] = p.modes[k].opened, r.closed[k] = p.modes[k].closed;
+  return r;
+}
+
+template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const ProbeSpec& defaults) {
+  return {decimal_option<T>(q.amplitude, defaults.amplitude.decimal, "--amplitude"),
+          {decimal_option<T>(q.unbalanced_force, defaults.unbalanced_force.decimal, "--unbalanced-force"),
+           decimal_option<T>(q.max_duration, defaults.max_duration.decimal, "--max-duration")}};
+}
+
+// An ideal lattice of the paper's spheres and contacts (<r> = 1 mm).
+template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
+  using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
+  LatticeKind kind;
+  if (q.lattice == "fcc") kind = LatticeKind::fcc;
+  else if (q.lattice == "sc") kind = LatticeKind::simple_cubic;
+  else throw std::invalid_argument("--lattice must be fcc or sc, not '" + q.lattice + "'");
+  const T overlap = decimal_option<T>(q.overlap, "", "--overlap");
+  if (!(overlap > 0) || !(overlap < T(1) / 2)) throw std::invalid_argument("--overlap must lie in (0, 0.5): delta / (2 R)");
+  const T radius = T(1) / 1000, k = T(100000000), gamma = T(1), gamma_b = T(1) / 10, density = T(2000);
+  const T m = sphere_volume(radius) * density;
+  ModuliInput<Paper, T> in{cubic_lattice(kind, q.cells, radius, overlap * 2 * radius, density),
+                           make_params<Paper>(k, gamma, gamma_b), contact_duration(reduced_mass(m, m), k, gamma) / 50,
+                           k / (2 * radius), probe_settings<T>(q, ProbeSpec{})};
+  ModuliReport r = measure(in, q.route);
+  r.source = q.lattice + " lattice, overlap " + q.overlap + " of the diameter, " + std::to_string(q.cells) + "^3 cubes";
+  return r;
+}
+
+// A saved state, with the physics of the scene stored in its file.
+template <class T> ModuliReport measure_state(const ModuliRequest& q) {
+  const Scene scene = parse_scene(read_scene_text(q.state_file), q.state_file + ":/scene");
+  const h5::InputFile file = open_run_file(q.state_file);
+  const T dt = from_decimal<T>(file.read_string_attribute("/", "dt"));
+  const T k_star = T(file.read_float64_attribute("/", "k_star"));
+  const std::vector<std::string> stages = stage_names(q.state_file);
+  const std::string stage = q.stage.empty() ? stages.back() : q.stage;
+  System<T> system = read_state<T>(q.state_file, stage);
+  system.box.strain_rate = Vec3<T>::Zero();
+  return with_model(scene.model_index, [&]<class M>() {
+    ModuliInput<M, T> in{std::move(system), model_params<M, T>(scene), dt, k_star, probe_settings<T>(q, scene.probes)};
+    ModuliReport r = measure(in, q.route);
+    r.source = q.state_file + ", stage " + stage;
+    return r;
+  });
+}
+
+}  // namespace detail
+
+template <class T> ModuliReport measure_moduli_in(const ModuliRequest& request) {
+  if (!request.lattice.empty()) return detail::measure_lattice<T>(request);
+  if (request.state_file.empty()) throw std::invalid_argument("give a state file or --lattice fcc|sc");
+  return detail::measure_state<T>(request);
+}
+
+}  // namespace veridem
