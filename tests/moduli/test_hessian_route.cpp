@@ -7,7 +7,7 @@
 //      h d_stress + O(h^2);
 //   d. relaxation never stiffens the probed mode, (LR9) of linear_response.hpp:
 //      B <= B_aff and G <= G_aff.
-// Each packing is prepared once (about 13 s) and cast exactly to wider types.
+// Packings: 128 spheres at volume fraction 0.75 (b, c, d) and 0.70 (d).
 #include "support/packing.hpp"
 #include "veridem/moduli/linear_response.hpp"
 
@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>

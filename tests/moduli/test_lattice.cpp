@@ -35,6 +35,7 @@
 #include "veridem/protocol/lattice.hpp"
 
 #include "reference/lattice_elastic_constants.hpp"
+#include "support/precisions.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -90,7 +91,7 @@ template <class T> double smallest_stiffness(const ContactNetwork<T>& net) {
 
 template <class T> class LatticeRoute : public ::testing::Test {};
 using Precisions = ::testing::Types<double, float128, bin50>;
-TYPED_TEST_SUITE(LatticeRoute, Precisions);
+TYPED_TEST_SUITE(LatticeRoute, Precisions, veridem::testing::PrecisionName);
 
 TYPED_TEST(LatticeRoute, GeometryIsIdeal) {
   using T = TypeParam;
