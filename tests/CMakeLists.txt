@@ -7,3 +7,8 @@ add_subdirectory(property)
 add_subdirectory(physics)
 add_subdirectory(moduli)
 add_subdirectory(cli)
+
+# Studies: whole-protocol checks that take tens of minutes (label slow).
+add_test(NAME rate_halving COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/rate_halving.py $<TARGET_FILE:veridem>
+                                   ${CMAKE_BINARY_DIR}/studies/rate_halving)
+set_tests_properties(rate_halving PROPERTIES LABELS slow TIMEOUT 3600)

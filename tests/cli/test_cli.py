@@ -147,7 +147,7 @@ class Run(unittest.TestCase):
         shear = SMALL_SCENE.format(precision="float128").split("[[stages]]")[3]
         shear = shear.replace("deviatoric_strain = 0.01", "deviatoric_strain = 0.01\nprobe_every = 0.005")
         continued = self.write_scene(
-            'precision = "float128"\n[start]\nfile = "s.h5"\nstage = "2_compress"\n'
+            'precision = "float128"\n[start]\nfile = "' + self.path("s.h5") + '"\nstage = "2_compress"\n'
             + SMALL_SCENE.format(precision="float128").split("[effects]")[1].split("[time_step]")[0].join(["[effects]", ""])
             + "[probes]\nmax_duration = 1e-7\n[[stages]]" + shear, "c.toml")
         veridem("run", continued, "-o", self.path("c.h5"), "-q")

@@ -5,8 +5,10 @@ add_executable(unit_tests
   test_registry.cpp
   test_tensor_invariants.cpp
   test_box_deformation.cpp
-  test_state_reader.cpp)
+  test_state_reader.cpp
+  test_shipped_scenes.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(unit_tests PRIVATE VERIDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(unit_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
 
 gtest_discover_tests(unit_tests PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")

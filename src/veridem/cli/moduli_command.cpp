@@ -27,7 +27,7 @@ void print_json(const ModuliReport& r) {
                 r.amplitude, r.unbalanced_force, r.relaxed ? "true" : "false", r.opened[0], r.opened[1], r.closed[0],
                 r.closed[1], r.relaxation_steps[0], r.relaxation_steps[1], r.relaxation_steps[2]);
   else
-    std::printf(", \"rattlers\": %zu, \"residual\": %.17g", r.rattlers, r.residual);
+    std::printf(", \"rattlers\": %zu, \"unstable_modes\": %zu, \"residual\": %.17g", r.rattlers, r.unstable_modes, r.residual);
   std::printf("}\n");
 }
 
@@ -39,11 +39,14 @@ void print_text(const ModuliReport& r) {
     std::printf("  amplitude %g, relaxed to unbalanced force <= %g: %s (steps: base %zu, volumetric %zu, deviatoric %zu)\n",
                 r.amplitude, r.unbalanced_force, r.relaxed ? "yes" : "NO", r.relaxation_steps[0], r.relaxation_steps[1],
                 r.relaxation_steps[2]);
-    std::printf("  %zu contacts; opened/closed by the volumetric probe %zu/%zu, by the deviatoric probe %zu/%zu\n",
+    std::printf("  %zu contacts; opened (lost) / closed (new) by the volumetric probe %zu/%zu, by the deviatoric probe %zu/%zu\n",
                 r.contacts, r.opened[0], r.closed[0], r.opened[1], r.closed[1]);
   } else {
     std::printf("  %zu contacts among %zu particles, %zu rattlers left out, solve residual %.2e\n", r.contacts,
                 r.particles - r.rattlers, r.rattlers, r.residual);
+    if (r.unstable_modes)
+      std::printf("  WARNING: the stiffness matrix has %zu negative eigenvalues: the state is not a stable equilibrium\n",
+                  r.unstable_modes);
   }
 }
 
@@ -60,7 +63,7 @@ Command add_moduli_command(CLI::App& app) {
             "  veridem moduli --lattice fcc --overlap 0.01 --precision float128 --json");
   c->add_option("state", q.state_file, "A veridem run file (HDF5)")->check(CLI::ExistingFile);
   c->add_option("--stage", q.stage, "Which stage's final state (default: the last)");
-  c->add_option("--lattice", q.lattice, "Build an ideal lattice of 1 mm spheres instead: fcc or sc")
+  c->add_option("--lattice", q.lattice, "Build an ideal lattice of spheres of radius 1 mm instead: fcc or sc")
       ->check(CLI::IsMember({"fcc", "sc"}));
   c->add_option("--overlap", q.overlap, "Lattice contact overlap / diameter")->capture_default_str();
   c->add_option("--cells", q.cells, "Lattice cubes per edge")->capture_default_str()->check(CLI::Range(1, 50));
@@ -92,7 +95,7 @@ Command add_moduli_command(CLI::App& app) {
     if (a->json) print_json(r);
     else print_text(r);
     if (!r.relaxed) {
-      std::fprintf(stderr, "veridem moduli: a relaxation reached --max-duration before equilibrium; the moduli are not reliable\n");
+      std::fprintf(stderr, "veridem moduli: a relaxation did not reach equilibrium (no contact left, or --max-duration too short); the moduli are not reliable\n");
       return 3;
     }
     return 0;

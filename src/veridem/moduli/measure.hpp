@@ -17,7 +17,7 @@ enum class ModuliRoute { probe, hessian };
 struct ModuliRequest {
   // Either a saved state (a run file and one of its stages; empty: the last) ...
   std::string state_file, stage;
-  // ... or a lattice: "fcc" or "sc" of 1 mm spheres (paper's k, gamma, gamma_b
+  // ... or a lattice: "fcc" or "sc" of spheres of radius 1 mm (paper's k, gamma, gamma_b
   // and density), each contact overlapping by overlap * 2 R.
   std::string lattice, overlap = "0.01";
   int cells = 3;                   // lattice cubes per edge
@@ -37,7 +37,7 @@ struct ModuliReport {
   std::array<std::size_t, 2> opened{}, closed{};        // volumetric, deviatoric
   std::array<std::size_t, 3> relaxation_steps{};        // base, volumetric, deviatoric
   // Hessian route
-  std::size_t rattlers = 0;
+  std::size_t rattlers = 0, unstable_modes = 0;  // unstable: negative eigenvalues of the Hessian (not a stable state)
   double residual = 0;
 };
 

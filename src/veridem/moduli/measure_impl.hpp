@@ -50,6 +50,7 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
     set(moduli_from_responses(lr.d_stress[0], lr.d_stress[1]));
     r.contacts = lr.contacts;
     r.rattlers = lr.rattlers;
+    r.unstable_modes = lr.unstable_modes;
     r.residual = double(lr.residual);
     return r;
   }

@@ -15,8 +15,11 @@
 #include "veridem/observables/contact_sums.hpp"
 #include "veridem/protocol/relax_to_equilibrium.hpp"
 
+#include <algorithm>
 #include <array>
 #include <iterator>
+#include <utility>
+#include <vector>
 
 namespace veridem {
 
@@ -46,6 +49,13 @@ template <class Model, class T> Mat3<T> static_stress(const Simulation<Model, T>
   return contact_sums<Model>(sim.system(), sim.cells(), sim.params()).stress;
 }
 
+// The contacts (i < j) of the current configuration, sorted.
+template <class Model, class T> std::vector<std::pair<std::size_t, std::size_t>> sorted_contacts(const Simulation<Model, T>& sim) {
+  auto pairs = contact_pairs<Model>(sim.system(), sim.cells(), sim.params());
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 template <class Pairs> std::size_t count_missing(const Pairs& from, const Pairs& in) {
   Pairs missing;
   std::set_difference(from.begin(), from.end(), in.begin(), in.end(), std::back_inserter(missing));
@@ -62,7 +72,7 @@ ProbeResult<T> probe_moduli(const System<T>& start, const typename Model::templa
   result.base_relaxation = relax_to_equilibrium(base, settings.equilibrium);
   result.base = base.system();
   result.base_stress = detail::static_stress(base);
-  const auto base_pairs = contact_pairs(base);
+  const auto base_pairs = detail::sorted_contacts(base);
   result.base_contacts = base_pairs.size();
   for (ProbeMode mode : probe_modes) {
     Simulation<Model, T> probe(result.base, params, dt);
@@ -70,7 +80,7 @@ ProbeResult<T> probe_moduli(const System<T>& start, const typename Model::templa
     ModeProbe<T>& m = result.modes[static_cast<int>(mode)];
     m.relaxation = relax_to_equilibrium(probe, settings.equilibrium);
     m.d_stress = (detail::static_stress(probe) - result.base_stress) / settings.amplitude;
-    const auto pairs = contact_pairs(probe);
+    const auto pairs = detail::sorted_contacts(probe);
     m.opened = detail::count_missing(base_pairs, pairs);
     m.closed = detail::count_missing(pairs, base_pairs);
   }

@@ -4,20 +4,18 @@
 //                      (rms net force on a particle over the mean contact
 //                      force; 0 in mechanical equilibrium)
 //   kinetic ratio      r_K = E_kin / E_el
-// and the set of contacts, to count those a probe opened or closed.
 #pragma once
 
 #include "veridem/integrate/velocity_verlet.hpp"
 
-#include <algorithm>
-#include <utility>
-#include <vector>
+#include <limits>
 
 namespace veridem {
 
 template <class T> struct ForceBalance {
   T unbalanced_force = 0;  // r_F
   T kinetic_ratio = 0;     // r_K (infinite when there is no elastic energy)
+  std::size_t contacts = 0;
 };
 
 template <class Model, class T> ForceBalance<T> force_balance(const Simulation<Model, T>& sim) {
@@ -38,18 +36,10 @@ template <class Model, class T> ForceBalance<T> force_balance(const Simulation<M
     kinetic += s.particles.mass[i] * s.particles.velocity[i].squaredNorm() / 2;
   }
   ForceBalance<T> b;
+  b.contacts = contacts;
   b.unbalanced_force = contacts ? sqrt(net / T(n)) / (contact_force / T(contacts)) : std::numeric_limits<T>::infinity();
   b.kinetic_ratio = elastic > 0 ? kinetic / elastic : std::numeric_limits<T>::infinity();
   return b;
-}
-
-// The contacts (i < j) of the current configuration, sorted.
-template <class Model, class T> std::vector<std::pair<std::size_t, std::size_t>> contact_pairs(const Simulation<Model, T>& sim) {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for_each_contact<Model>(sim.system(), sim.cells(), sim.params(),
-                          [&](std::size_t i, std::size_t j, auto&&...) { pairs.emplace_back(i, j); });
-  std::sort(pairs.begin(), pairs.end());
-  return pairs;
 }
 
 }  // namespace veridem

@@ -43,7 +43,8 @@ RelaxationOutcome relax_to_equilibrium(Simulation<Model, T>& sim, const Equilibr
     out.unbalanced_force = static_cast<double>(b.unbalanced_force);
     out.kinetic_ratio = static_cast<double>(b.kinetic_ratio);
     out.relaxed = in_equilibrium(b, criterion.unbalanced_force);
-    if (out.relaxed || out.steps >= max_steps) return out;
+    // no contact left: a gas, with no static state to wait for
+    if (out.relaxed || out.steps >= max_steps || b.contacts == 0) return out;
     for (std::size_t k = 0; k < check_every; ++k) sim.step();
     out.steps += check_every;
   }

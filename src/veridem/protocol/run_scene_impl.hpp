@@ -11,7 +11,6 @@
 #include "veridem/scene/model_params.hpp"
 
 #include <algorithm>
-#include <filesystem>
 #include <stdexcept>
 
 namespace veridem {
@@ -48,12 +47,6 @@ template <class T> T nominal_mean_radius(const Scene& scene, const Particles<T>&
   return sum / T(p.size());
 }
 
-// A [start] file path is relative to the scene file's directory.
-inline std::string start_file(const Scene& scene) {
-  const std::filesystem::path file(scene.start->file);
-  return file.is_absolute() ? file.string() : (std::filesystem::path(scene.path).parent_path() / file).string();
-}
-
 // The initial system, dt and k* of a run: from the scene, or from the state
 // it starts from (then dt and k* are the file's unless [time_step] is given).
 template <class T> struct Start {
@@ -64,7 +57,7 @@ template <class T> struct Start {
 template <class T> Start<T> starting_point(const Scene& scene) {
   const T k = scene.effect("linear_spring")->parameters.at("k").as<T>();
   if (scene.start) {
-    const std::string file = start_file(scene);
+    const std::string& file = scene.start->file;  // relative to the working directory, as [output] file
     Start<T> s{read_state<T>(file, scene.start->stage), T(0), T(0)};
     s.system.box.strain_rate = Vec3<T>::Zero();
     const h5::InputFile run = open_run_file(file);

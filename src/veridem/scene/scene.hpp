@@ -85,7 +85,7 @@ struct Stage {
 // A scene may start from a state saved by an earlier run instead of
 // [particles] and [box]: particles, box and time come from the file.
 struct StartSpec {
-  std::string file;   // a veridem run file; relative paths are relative to the scene file
+  std::string file;   // a veridem run file; a relative path is relative to the working directory (as [output] file)
   std::string stage;  // its stage name, e.g. "9_compress"; empty: the last stage
   SourcePlace where;
 };

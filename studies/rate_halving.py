@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Rate-halving check of the quasi-static shear (docs/results.md, "Rate halving").
+
+Runs scenes/protocol/prepare.toml for two seeds, shears the v_i = 0.751 state
+of the first at |rate| = 100/s and 50/s and that of the second at 50/s, and
+compares sigma_dev/k*, P/k*, F_dev and C* along eps_dev.  The claim: halving
+the rate changes each curve by less than the difference between two samples
+(seeds) at the same rate, i.e. the rate effect is below the sample's own
+fluctuations.  Exit status 1 if it does not hold.
+
+    /usr/bin/python3 studies/rate_halving.py VERIDEM WORKDIR [--plot PNG]
+"""
+import concurrent.futures
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENES = os.path.join(ROOT, "scenes", "protocol")
+QUANTITIES = [("stress_dev", "σ_dev/k*", True), ("pressure", "P/k*", True), ("fabric_dev", "F_dev", False),
+              ("coordination_nonrattler", "C*", False)]
+
+
+def run(veridem, scene, cwd):
+    subprocess.run([veridem, "run", scene, "-q"], cwd=cwd, check=True, stdout=subprocess.DEVNULL)
+
+
+def prepared(veridem, work, seed):
+    name = f"prepare-{seed}.h5"
+    if not os.path.exists(os.path.join(work, name)):
+        text = open(os.path.join(SCENES, "prepare.toml")).read()
+        text = text.replace("seed = 20261214", f"seed = {seed}").replace('file = "prepare.h5"', f'file = "{name}"')
+        open(os.path.join(work, f"prepare-{seed}.toml"), "w").write(text)
+        run(veridem, f"prepare-{seed}.toml", work)
+    return name
+
+
+def sheared(veridem, work, seed, rate):
+    name = f"shear-{seed}-{rate}.h5"
+    if not os.path.exists(os.path.join(work, name)):
+        text = open(os.path.join(SCENES, "shear-0.751.toml")).read()
+        text = text.replace('file = "prepare.h5"', f'file = "{prepared(veridem, work, seed)}"')
+        text = text.replace("strain_rate = -100", f"strain_rate = -{rate}").replace('"shear-0.751.h5"', f'"{name}"')
+        open(os.path.join(work, f"shear-{seed}-{rate}.toml"), "w").write(text)
+        run(veridem, f"shear-{seed}-{rate}.toml", work)
+    return os.path.join(work, name)
+
+
+def curves(path):
+    with h5py.File(path, "r") as f:
+        k_star = f.attrs["k_star"]
+        stage = [s for s in f["stages"] if s.endswith("_shear")][0]
+        series = f["stages"][stage]["series"]
+        eps = series["strain_dev"][()] - series["strain_dev"][0]
+        out = {"inertial_number": np.median(series["inertial_number"][()][1:])}
+        for key, _, stress in QUANTITIES:
+            out[key] = (eps, series[key][()] / (k_star if stress else 1))
+    return out
+
+
+def main():
+    veridem, work = os.path.abspath(sys.argv[1]), sys.argv[2]
+    os.makedirs(work, exist_ok=True)
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:  # two runs at a time: the machine has 2 cores
+        list(pool.map(lambda seed: prepared(veridem, work, seed), (20261214, 20261215)))
+        runs = list(pool.map(lambda sr: sheared(veridem, work, *sr), ((20261214, 100), (20261214, 50), (20261215, 50))))
+    a_fast, a_slow, b_slow = (curves(path) for path in runs)
+    grid = np.linspace(0, 0.1, 201)
+    ok = True
+    print(f"median inertial number: rate 100/s {a_fast['inertial_number']:.2e}, 50/s {a_slow['inertial_number']:.2e}")
+    print(f"{'quantity':10} {'max |rate 100 - rate 50|':>26} {'max |seed A - seed B|':>24}  verdict")
+    for key, label, _ in QUANTITIES:
+        at = lambda c: np.interp(grid, *c[key])
+        rate_effect = np.max(np.abs(at(a_fast) - at(a_slow)))
+        sample_spread = np.max(np.abs(at(a_slow) - at(b_slow)))
+        verdict = "ok" if rate_effect <= sample_spread else "RATE EFFECT ABOVE SAMPLE SPREAD"
+        ok &= rate_effect <= sample_spread
+        print(f"{label:10} {rate_effect:26.4e} {sample_spread:24.4e}  {verdict}")
+    if "--plot" in sys.argv:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(1, 4, figsize=(15, 3.4))
+        for ax, (key, label, _) in zip(axes, QUANTITIES):
+            for c, name, style in ((a_fast, "seed A, 100/s", "-"), (a_slow, "seed A, 50/s", "--"), (b_slow, "seed B, 50/s", ":")):
+                ax.plot(*c[key], style, label=name)
+            ax.set_xlabel("ε_dev (from the v = 0.751 state)")
+            ax.set_ylabel(label)
+        axes[0].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(sys.argv[sys.argv.index("--plot") + 1], dpi=110)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
