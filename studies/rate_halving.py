@@ -4,9 +4,12 @@
 Runs scenes/protocol/prepare.toml for two seeds, shears the v_i = 0.751 state
 of the first at |rate| = 100/s and 50/s and that of the second at 50/s, and
 compares sigma_dev/k*, P/k*, F_dev and C* along eps_dev.  The claim: halving
-the rate changes each curve by less than the difference between two samples
-(seeds) at the same rate, i.e. the rate effect is below the sample's own
-fluctuations.  Exit status 1 if it does not hold.
+the rate changes each curve, as an rms difference over eps_dev in [0, 0.1],
+by less than the rms difference between two samples (seeds) at the same
+rate, i.e. the rate effect is below the sample's own fluctuations.  (The rms,
+not the largest difference: after the first large rearrangement two runs
+decorrelate, chaotically, and the largest difference of two noisy curves is
+dominated by when their jumps happen.)  Exit status 1 if it does not hold.
 
     /usr/bin/python3 studies/rate_halving.py VERIDEM WORKDIR [--plot PNG]
 """
@@ -71,14 +74,16 @@ def main():
     grid = np.linspace(0, 0.1, 201)
     ok = True
     print(f"median inertial number: rate 100/s {a_fast['inertial_number']:.2e}, 50/s {a_slow['inertial_number']:.2e}")
-    print(f"{'quantity':10} {'max |rate 100 - rate 50|':>26} {'max |seed A - seed B|':>24}  verdict")
+    print(f"{'quantity':10} {'rms rate 100 - rate 50':>24} {'rms seed A - seed B':>22}  {'(largest: rate, seed)':>24}  verdict")
     for key, label, _ in QUANTITIES:
         at = lambda c: np.interp(grid, *c[key])
-        rate_effect = np.max(np.abs(at(a_fast) - at(a_slow)))
-        sample_spread = np.max(np.abs(at(a_slow) - at(b_slow)))
+        rms = lambda d: np.sqrt(np.mean(d ** 2))
+        rate_effect = rms(at(a_fast) - at(a_slow))
+        sample_spread = rms(at(a_slow) - at(b_slow))
+        largest = (np.max(np.abs(at(a_fast) - at(a_slow))), np.max(np.abs(at(a_slow) - at(b_slow))))
         verdict = "ok" if rate_effect <= sample_spread else "RATE EFFECT ABOVE SAMPLE SPREAD"
         ok &= rate_effect <= sample_spread
-        print(f"{label:10} {rate_effect:26.4e} {sample_spread:24.4e}  {verdict}")
+        print(f"{label:10} {rate_effect:24.3e} {sample_spread:22.3e}  {largest[0]:11.3e} {largest[1]:11.3e}  {verdict}")
     if "--plot" in sys.argv:
         import matplotlib
         matplotlib.use("Agg")
