@@ -27,6 +27,16 @@ void print_summary(const Scene& scene, const RunSummary& s, const std::string& o
                 x.coordination_nonrattler);
   }
   for (const auto& st : s.stages) std::printf("  %s: %s\n", st.name.c_str(), st.outcome.c_str());
+  for (const auto& st : s.stages) {
+    if (st.probes.empty()) continue;
+    std::printf("moduli of %s (eq. 3, in k*; probe route / Hessian route):\n", st.name.c_str());
+    std::printf("  %8s %21s %21s %21s %21s %8s\n", "eps_dev", "B", "A1", "A2", "G", "changed");
+    for (const auto& p : st.probes) {
+      std::printf("  %8.4f", p.strain_dev);
+      for (int k = 0; k < 4; ++k) std::printf(" %10.6f/%-10.6f", p.probe[k] / s.k_star, p.hessian[k] / s.k_star);
+      std::printf(" %8zu%s\n", p.contacts_changed, p.relaxed ? "" : "  NOT RELAXED");
+    }
+  }
   if (!output.empty()) std::printf("wrote %s\n", output.c_str());
 }
 

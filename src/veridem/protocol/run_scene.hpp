@@ -4,15 +4,25 @@
 #include "veridem/observables/snapshot.hpp"
 #include "veridem/scene/scene.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace veridem {
 
+// One probe of a shear stage, rounded to double: B, A1, A2, G [Pa].
+struct ProbeSummary {
+  double strain_dev;
+  std::array<double, 4> probe, hessian;
+  std::size_t contacts_changed;  // opened + closed, both probes
+  bool relaxed;
+};
+
 struct StageSummary {
   std::string name, outcome;
   std::size_t steps;
   Snapshot<double> last;
+  std::vector<ProbeSummary> probes;
 };
 
 struct RunSummary {

@@ -94,7 +94,15 @@ template <class M, class T> RunSummary run_model(const Scene& scene, const RunOp
   for (std::size_t i = 0; i < scene.stages.size(); ++i) records.push_back(runner.run(scene.stages[i], i + 1));
   if (!options.output_file.empty()) write_run(options.output_file, scene, records, dt, k_star);
   RunSummary summary{double(dt), double(k_star), {}};
-  for (const auto& r : records) summary.stages.push_back({r.name, r.outcome, r.steps, to_double(r.series.back())});
+  auto doubles = [](const Moduli<T>& m) { return std::array<double, 4>{double(m.B), double(m.A1), double(m.A2), double(m.G)}; };
+  for (const auto& r : records) {
+    summary.stages.push_back({r.name, r.outcome, r.steps, to_double(r.series.back()), {}});
+    for (const auto& p : r.probes) {
+      const auto& m = p.result.modes;
+      summary.stages.back().probes.push_back({double(p.strain_dev), doubles(p.result.moduli), doubles(p.hessian),
+                                              m[0].opened + m[0].closed + m[1].opened + m[1].closed, p.result.relaxed()});
+    }
+  }
   return summary;
 }
 
