@@ -12,7 +12,6 @@ namespace {
 
 struct CollideArgs {
   CollideInput input;
-  std::string precision = "double";
   bool json = false;
 };
 
@@ -42,17 +41,14 @@ Command add_collide_command(CLI::App& app) {
   c->add_option("--gamma-b", in.gamma_b, "Background dissipation [kg/s] (0: none)")->capture_default_str();
   c->add_option("--rho", in.rho, "Density [kg/m^3]")->capture_default_str();
   c->add_option("--v0", in.v0, "Initial approach speed [m/s]")->capture_default_str();
-  c->add_option("--dt-frac", in.dt_divisor, "Time step dt = t_c / N of this pair")->capture_default_str();
+  c->add_option("--dt-frac", in.dt_divisor, "Time step dt = t_c / N, t_c of this pair with the zero-overlap end")->capture_default_str();
   c->add_option("--end", in.end, "Contact end: overlap (paper) or force (never tensile)")
       ->check(CLI::IsMember({"overlap", "force"}))
       ->capture_default_str();
-  c->add_option("--precision", a->precision, "float, double, long_double, float128 or bin50")
-      ->check(CLI::IsMember({"float", "double", "long_double", "float128", "bin50"}))
-      ->capture_default_str();
+  add_precision_option(*c, in.precision, "Precision of the simulation");
   c->add_flag("--json", a->json, "Print one JSON object (keys e, t_c, e_exact, t_c_exact, ...)");
   return [a]() {
-    for (std::size_t p = 0; p < std::size(precision_names); ++p)
-      if (precision_names[p] == a->precision) a->input.precision = static_cast<Precision>(p);
+    const std::string precision(precision_names[static_cast<int>(a->input.precision)]);
     CollideResult r;
     try {
       r = collide(a->input);
@@ -66,11 +62,11 @@ Command add_collide_command(CLI::App& app) {
       std::printf("{\"precision\": \"%s\", \"end\": \"%s\", \"dt\": %.17g, \"steps\": %zu, \"e\": %.17g, \"t_c\": %.17g, "
                   "\"max_overlap\": %.17g, \"e_separation\": %.17g, \"e_exact\": %.17g, \"t_c_exact\": %.17g, "
                   "\"max_overlap_exact\": %.17g}\n",
-                  a->precision.c_str(), a->input.end.c_str(), r.dt, r.steps, r.e, r.t_c, r.max_overlap, r.e_separation, e_exact,
+                  precision.c_str(), a->input.end.c_str(), r.dt, r.steps, r.e, r.t_c, r.max_overlap, r.e_separation, e_exact,
                   t_c_exact, overlap_exact);
       return 0;
     }
-    std::printf("head-on collision, %s precision, contact end at zero %s, dt = %.6g s (t_c / %s)\n", a->precision.c_str(),
+    std::printf("head-on collision, %s precision, contact end at zero %s, dt = %.6g s (t_c at zero-overlap end / %s)\n", precision.c_str(),
                 a->input.end.c_str(), r.dt, a->input.dt_divisor.c_str());
     std::printf("  %-22s %-16s %-16s %s\n", "", "measured", "exact", "relative error");
     std::printf("  %-22s %-16.7g %-16.7g %.2e\n", "restitution e", r.e, e_exact, r.e / e_exact - 1);

@@ -2,13 +2,32 @@
 // returns the function that runs it (exit code).
 #pragma once
 
+#include "veridem/precision.hpp"
+
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace veridem::cli {
 
 using Command = std::function<int()>;
+
+// --precision NAME (one of precision_names), stored as the enum.
+inline void add_precision_option(CLI::App& command, Precision& into, const std::string& help) {
+  const std::vector<std::string> names(std::begin(precision_names), std::end(precision_names));
+  command
+      .add_option_function<std::string>(
+          "--precision",
+          [&into, names](const std::string& name) {
+            into = static_cast<Precision>(std::find(names.begin(), names.end(), name) - names.begin());
+          },
+          help)
+      ->check(CLI::IsMember(names))
+      ->default_str("double");
+}
 
 Command add_run_command(CLI::App& app);
 Command add_collide_command(CLI::App& app);

@@ -12,7 +12,7 @@ namespace {
 
 struct ModuliArgs {
   ModuliRequest request;
-  std::string route = "probe", precision = "double";
+  std::string route = "probe";
   bool json = false;
 };
 
@@ -67,9 +67,7 @@ Command add_moduli_command(CLI::App& app) {
       ->check(CLI::IsMember({"fcc", "sc"}));
   c->add_option("--overlap", q.overlap, "Lattice contact overlap / diameter")->capture_default_str();
   c->add_option("--cells", q.cells, "Lattice cubes per edge")->capture_default_str()->check(CLI::Range(1, 50));
-  c->add_option("--precision", a->precision, "Lattice precision: float, double, long_double, float128, bin50")
-      ->check(CLI::IsMember({"float", "double", "long_double", "float128", "bin50"}))
-      ->capture_default_str();
+  add_precision_option(*c, q.precision, "Precision of a lattice (a state is measured in its file's precision)");
   c->add_option("--route", a->route, "probe (strain steps, relaxed) or hessian (linear response)")
       ->check(CLI::IsMember({"probe", "hessian"}))
       ->capture_default_str();
@@ -82,8 +80,6 @@ Command add_moduli_command(CLI::App& app) {
       std::fprintf(stderr, "veridem moduli: give either a state file or --lattice fcc|sc\n");
       return 2;
     }
-    for (std::size_t p = 0; p < std::size(precision_names); ++p)
-      if (precision_names[p] == a->precision) a->request.precision = static_cast<Precision>(p);
     a->request.route = a->route == "hessian" ? ModuliRoute::hessian : ModuliRoute::probe;
     ModuliReport r;
     try {
