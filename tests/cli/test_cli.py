@@ -162,6 +162,7 @@ class Run(unittest.TestCase):
             # a gas at volume fraction 0.5 has no static state: the probes say so
             np.testing.assert_array_equal(probes["relaxed"][()], [0, 0, 0])
             self.assertTrue(np.all(np.isnan(probes["moduli_hessian"][()])), "a gas has no rigid contact network")
+            self.assertIn("no rigid contact network", probes["base_states/0"].attrs["hessian_error"])
 
     def test_start_file_must_exist(self):
         scene = self.write_scene('[start]\nfile = "missing.h5"\n[effects]\nlinear_spring = { k = 1e8 }\n'

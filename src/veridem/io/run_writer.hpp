@@ -102,7 +102,11 @@ template <class T> void write_probes(const h5::Node& g, const std::vector<ProbeR
     return double(k == 0 ? p.result.base_relaxation.steps : p.result.modes[k - 1].relaxation.steps);
   }, "1").attribute("columns", "base, volumetric, deviatoric");
   const h5::Node states = g.group("base_states");
-  for (std::size_t k = 0; k < n; ++k) write_state(states.group(std::to_string(k)), probes[k].result.base);
+  for (std::size_t k = 0; k < n; ++k) {
+    const h5::Node state = states.group(std::to_string(k));
+    write_state(state, probes[k].result.base);
+    if (!probes[k].hessian_error.empty()) state.attribute("hessian_error", probes[k].hessian_error);
+  }
 }
 
 template <class T>

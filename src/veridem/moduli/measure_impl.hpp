@@ -97,14 +97,12 @@ template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
 
 // A saved state, with the physics of the scene stored in its file.
 template <class T> ModuliReport measure_state(const ModuliRequest& q) {
-  const Scene scene = parse_scene(read_scene_text(q.state_file), q.state_file + ":/scene");
   const h5::InputFile file = open_run_file(q.state_file);
+  const Scene scene = parse_scene(file.read_string("/scene"), q.state_file + ":/scene");
   const T dt = from_decimal<T>(file.read_string_attribute("/", "dt"));
   const T k_star = T(file.read_float64_attribute("/", "k_star"));
-  const std::vector<std::string> stages = stage_names(q.state_file);
-  const std::string stage = q.stage.empty() ? stages.back() : q.stage;
-  System<T> system = read_state<T>(q.state_file, stage);
-  system.box.strain_rate = Vec3<T>::Zero();
+  const std::string stage = q.stage.empty() ? stage_names(file).back() : q.stage;
+  System<T> system = read_state<T>(file, stage);  // the box at rest
   return with_model(scene.model_index, [&]<class M>() {
     ModuliInput<M, T> in{std::move(system), model_params<M, T>(scene), dt, k_star, probe_settings<T>(q, scene.probes)};
     ModuliReport r = measure(in, q.route);

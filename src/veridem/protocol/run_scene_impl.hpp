@@ -58,9 +58,8 @@ template <class T> Start<T> starting_point(const Scene& scene) {
   const T k = scene.effect("linear_spring")->parameters.at("k").as<T>();
   if (scene.start) {
     const std::string& file = scene.start->file;  // relative to the working directory, as [output] file
-    Start<T> s{read_state<T>(file, scene.start->stage), T(0), T(0)};
-    s.system.box.strain_rate = Vec3<T>::Zero();
     const h5::InputFile run = open_run_file(file);
+    Start<T> s{read_state<T>(run, scene.start->stage), T(0), T(0)};  // the box at rest
     s.dt = scene.time_step.seconds || scene.time_step.tc_divisor ? time_step(scene, s.system.particles)
                                                                   : from_decimal<T>(run.read_string_attribute("/", "dt"));
     s.k_star = T(run.read_float64_attribute("/", "k_star"));
