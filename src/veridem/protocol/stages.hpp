@@ -22,6 +22,7 @@
 #include "veridem/moduli/probe.hpp"
 #include "veridem/observables/snapshot.hpp"
 #include "veridem/protocol/progress.hpp"
+#include "veridem/protocol/stage_schedule.hpp"
 #include "veridem/scene/scene.hpp"
 
 #include <cmath>
@@ -73,11 +74,6 @@ template <class Model, class T> class StageRunner {
   }
 
  private:
-  std::size_t steps_for(const T& duration) const {
-    using std::ceil;
-    return static_cast<std::size_t>(ceil(duration / sim_.dt()));
-  }
-
   // Integrates `steps` steps at the given strain rate, sampling; `done`
   // (called at each sample) may end the stage early; `before_step(step)`
   // runs before each step and once after the last.
@@ -108,25 +104,19 @@ template <class Model, class T> class StageRunner {
   }
 
   void fixed_box(StageRecord<T>& record, const T& duration) {
-    integrate(record, steps_for(duration), Vec3<T>::Zero(), [](const Snapshot<T>&) { return false; });
+    integrate(record, fixed_box_schedule(duration, sim_.dt()).steps, Vec3<T>::Zero(), [](const Snapshot<T>&) { return false; });
     record.outcome = "ran " + std::to_string(record.steps) + " steps";
   }
 
-  // Isotropic true strain per edge eps = ln(nu_now / nu_target) / 3, spread
-  // evenly over a whole number of steps so the target is hit exactly.
+  // Isotropic, to the target volume fraction exactly (protocol/stage_schedule.hpp).
   void compress(StageRecord<T>& record, const T& target, const T& rate) {
-    using std::abs;
-    using std::log;
-    const T now = snapshot(sim_).volume_fraction;
-    const T strain = log(now / target) / 3;
-    const std::size_t steps = std::max<std::size_t>(1, steps_for(abs(strain) / rate));
-    const T per_second = strain / (T(steps) * sim_.dt());
-    integrate(record, steps, Vec3<T>(per_second, per_second, per_second), [](const Snapshot<T>&) { return false; });
+    const StageSchedule<T> plan = compress_schedule(snapshot(sim_).volume_fraction, target, rate, sim_.dt());
+    integrate(record, plan.steps, plan.strain_rate, [](const Snapshot<T>&) { return false; });
     record.outcome = "volume fraction " + to_decimal(record.series.back().volume_fraction);
   }
 
   void relax(StageRecord<T>& record, const Stage& stage) {
-    const std::size_t steps = steps_for(stage.at("max_duration").as<T>());
+    const std::size_t steps = fixed_box_schedule(stage.at("max_duration").as<T>(), sim_.dt()).steps;
     bool relaxed = false;
     std::string criterion;
     if (stage.has("unbalanced_force")) {
@@ -143,16 +133,13 @@ template <class Model, class T> class StageRunner {
     record.outcome = (relaxed ? "relaxed: " : "max_duration reached before ") + criterion;
   }
 
-  // Pure shear E_dot = rate (1, 0, -1): eps_dev (eq. 1) grows by sqrt(3)|rate|
-  // per second, so by deviatoric/steps per step; probe k is taken before the
-  // step at which k * probe_every is reached (rounded to the nearest step).
+  // Pure shear E_dot = rate (1, 0, -1) (protocol/stage_schedule.hpp): eps_dev
+  // grows by deviatoric/steps per step; probe k is taken before the step at
+  // which k * probe_every is reached (rounded to the nearest step).
   void shear(StageRecord<T>& record, const T& rate, const T& deviatoric, const T& probe_every) {
-    using std::abs;
     using std::round;
-    using std::sqrt;
-    const T amplitude = deviatoric / sqrt(T(3));
-    const std::size_t steps = std::max<std::size_t>(1, steps_for(amplitude / abs(rate)));
-    const T per_second = (rate > 0 ? amplitude : -amplitude) / (T(steps) * sim_.dt());
+    const StageSchedule<T> plan = shear_schedule(rate, deviatoric, sim_.dt());
+    const std::size_t steps = plan.steps;
     // probes k = 0 .. count-1 (the slack absorbs the rounding of e.g. 3 * 0.1 > 0.3)
     using std::floor;
     const std::size_t count =
@@ -164,7 +151,7 @@ template <class Model, class T> class StageRunner {
         ++next;
       }
     };
-    integrate(record, steps, Vec3<T>(per_second, T(0), -per_second), [](const Snapshot<T>&) { return false; }, maybe_probe);
+    integrate(record, steps, plan.strain_rate, [](const Snapshot<T>&) { return false; }, maybe_probe);
     record.outcome = "eps_dev " + to_decimal(record.series.back().strain_dev);
     if (!record.probes.empty()) record.outcome += ", " + std::to_string(record.probes.size()) + " probes";
   }
