@@ -624,7 +624,7 @@ def judge(case_id, expected, candidate_value):
 def _ratio(error, allowed):
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = error / allowed
-    return np.where(error == 0, 0.0, np.where(allowed == 0, np.inf, ratio))
+    return np.where(error == 0, 0.0, ratio)  # error > 0 over allowed 0 is already infinite
 
 
 def _sorted_rows(array):

@@ -161,6 +161,7 @@ class Loading(GoldenFixture):
         self.assertEqual([c.id for c in self.golden.with_flag("collision")], ["collision-a", "collision-b"])
         self.assertEqual([c.id for c in self.golden.with_flag("force_end")], ["collision-b"])
         self.assertEqual([c.id for c in self.golden.of_kind("packing")], ["packing-1"])
+        self.assertEqual([c.id for c in self.golden.of_family("collisions")], ["collision-a", "collision-b"])
 
     def test_inputs(self):
         inputs = self.golden["collision-a"].inputs
@@ -182,6 +183,7 @@ class Loading(GoldenFixture):
         self.assertEqual((e.tolerance_abs, e.tolerance_rel, e.scheme), (0.25, 0.5, "any"))
         self.assertEqual(e.attributes["oracle"], "by hand")
         self.assertEqual(e.allowed(), 0.25 + 0.5 * 0.8)
+        self.assertEqual(self.golden["collision-b"].expected["e"].allowed(), 0.25)  # 0.125 |-2|
 
     def test_exact_sums_the_expansion_beyond_double(self):
         t_c = self.golden["collision-a"].expected["t_c"]
@@ -261,8 +263,24 @@ class Judging(GoldenFixture):
     def test_rows_unordered_sorts_rows_first(self):
         pairs = self.golden["packing-1"].expected["contact_pairs"]
         self.assertTrue(vg.judge("p", pairs, [[1, 2], [0, 1], [0, 2]]).passed)
-        self.assertFalse(vg.judge("p", pairs, [[1, 2], [0, 1], [0, 3]]).passed)
+        row = vg.judge("p", pairs, [[1, 2], [0, 1], [0, 3]])
+        self.assertFalse(row.passed)
+        self.assertEqual((row.index, row.candidate, row.golden), ([1, 1], 3.0, 2.0))  # in lexicographic order
         self.assertFalse(vg.judge("p", pairs, [[2, 1], [0, 1], [0, 2]]).passed)  # rows, not their elements
+
+    def test_no_elements_pass(self):
+        no_pairs = vg.Expected(**{**vars(self.golden["packing-1"].expected["contact_pairs"]),
+                                  "value": np.zeros((0, 2))})
+        row = vg.judge("p", no_pairs, np.zeros((0, 2)))
+        self.assertEqual((row.passed, row.index), (True, None))
+        self.assertFalse(vg.judge("p", no_pairs, np.zeros((1, 2))).passed)
+
+    def test_integer_candidate_datasets_are_read_as_float64(self):
+        path = self.candidate({})
+        with h5py.File(path, "a") as f:
+            f["cases/packing-1/contact_pairs"] = np.array([[0, 2], [1, 2], [0, 1]], dtype=np.int64)
+        report = vg.check(path, self.golden)
+        self.assertEqual([(row.quantity, row.passed) for row in report.rows], [("contact_pairs", True)])
 
     def test_elementwise_does_not_sort(self):
         max_overlap = self.golden["collision-b"].expected["max_overlap"]
@@ -347,6 +365,11 @@ class Malformed(GoldenFixture):
     def test_unknown_comparison(self):
         self.assert_malformed(lambda f: f["cases/collision-b/expected/e"].attrs.__setitem__("comparison", "sorted"),
                               "/cases/collision-b/expected/e", "comparison")
+
+    def test_nan_value(self):
+        def edit(f):
+            f["cases/collision-b/expected/max_overlap/value"][1] = np.nan
+        self.assert_malformed(edit, "/cases/collision-b/expected/max_overlap/value", "NaN")
 
     def test_missing_value(self):
         self.assert_malformed(lambda f: f["cases/collision-b/expected/e"].__delitem__("value"),
