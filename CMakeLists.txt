@@ -22,6 +22,7 @@ include(cmake/dependencies.cmake)
 include(cmake/compiler_flags.cmake)
 
 add_subdirectory(reference)
+add_subdirectory(golden/cpp)
 add_subdirectory(src)
 
 if(VERIDEM_BUILD_TESTS)
