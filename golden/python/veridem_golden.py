@@ -346,8 +346,10 @@ def read_golden_file(path):
         if family not in KIND_OF_FAMILY:
             raise reader.error(root, f"family {family!r} is not one of {', '.join(KIND_OF_FAMILY)}")
         flags = reader.string_attributes(reader.group(root, "flags"))
-        cases = [_read_case(reader, group, family, flags)
-                 for _, group in sorted(reader.group(root, "cases").items())]
+        case_groups = reader.group(root, "cases")
+        if len(case_groups) == 0:
+            raise reader.error(case_groups, "holds no case")
+        cases = [_read_case(reader, group, family, flags) for _, group in sorted(case_groups.items())]
         golden_file = GoldenFile(
             path=path, family=family, schema_version=version,
             header=reader.string_attribute(root, "header"),
@@ -368,6 +370,8 @@ def _read_case(reader, group, family, known_flags):
         if flag not in known_flags:
             raise reader.error(group, f"flag {flag!r} is not listed in /flags")
     expected = reader.group(group, "expected")
+    if len(expected) == 0:
+        raise reader.error(expected, "holds no expected quantity")
     return Case(
         id=group.name.rsplit("/", 1)[-1], family=family, kind=kind,
         comment=reader.string_attribute(group, "comment"), flags=flags, file=reader.path,
@@ -415,12 +419,21 @@ def _read_particles(reader, group):
     count = len(id_values)
     return Particles(
         box_edges=reader.float_dataset(reader.dataset(box, "edges"), shape=(3,)),
-        boundary=reader.string_attribute(box, "boundary"),
+        boundary=_boundary(reader, box),
         id=id_values,
         position=reader.float_dataset(reader.dataset(group, "position"), shape=(count, 3)),
         velocity=reader.float_dataset(reader.dataset(group, "velocity"), shape=(count, 3)),
         radius=reader.float_dataset(reader.dataset(group, "radius"), shape=(count,)),
         mass=reader.float_dataset(reader.dataset(group, "mass"), shape=(count,)))
+
+
+def _boundary(reader, box):
+    """One boundary word per axis: "periodic periodic periodic" (or an array of three strings)."""
+    value = reader.attribute(box, "boundary")
+    words = [_as_text(word) for word in np.atleast_1d(value)]
+    if None in words or len(" ".join(words).split()) != 3:
+        raise reader.error(box, "attribute 'boundary' does not name one boundary per axis")
+    return " ".join(words)
 
 
 def _read_expected(reader, group):
@@ -438,6 +451,8 @@ def _read_expected(reader, group):
         attributes[name] = tolerance
     _check_choice(reader, group, "comparison", attributes["comparison"], COMPARISONS)
     _check_choice(reader, group, "horizon", attributes["horizon"], HORIZONS)
+    if attributes["comparison"] == "rows-unordered" and value.ndim == 0:
+        raise reader.error(group, "compares rows-unordered but its value is a scalar")
     expansion = _read_expansion(reader, group, value) if "value_expansion" in group else None
     named = {name: attributes[name] for name in EXPECTED_STRING_ATTRIBUTES + ("tolerance_abs", "tolerance_rel")}
     return Expected(name=group.name.rsplit("/", 1)[-1], value=value, expansion=expansion,
@@ -595,20 +610,21 @@ def judge(case_id, expected, candidate_value):
 
     The shapes must be equal (a golden scalar also accepts shape (1,)); NaN (or infinity) fails;
     rows-unordered sorts both arrays by rows first; then every element needs
-    |c - g| <= tolerance_abs + tolerance_rel * |g|. The row reports the element with the largest
-    error / allowed (0 for error 0, infinite for error > 0 with allowed 0); for rows-unordered its
-    index is in the sorted arrays."""
+    |c - g| <= tolerance_abs + tolerance_rel * |g|. The row reports the worst element, the first
+    with the largest error / allowed (0 for error 0, infinite for error > 0 with allowed 0): a
+    failing element's ratio exceeds 1 even after rounding, so it is also the worst failing one.
+    For rows-unordered its index is in the sorted arrays."""
     golden = expected.value
     candidate = np.asarray(candidate_value, dtype=np.float64)
     if golden.shape == () and candidate.shape == (1,):
         candidate = candidate.reshape(())
     if candidate.shape != golden.shape:
         return Row(case_id, expected.name, False,
-                   message=f"shape {list(candidate.shape)} in the candidate, {list(golden.shape)} in the golden file")
+                   message=f"shape {candidate.shape} differs from the golden shape {golden.shape}")
     not_finite = ~np.isfinite(candidate)
     if np.any(not_finite):
         index = np.unravel_index(np.argmax(not_finite), candidate.shape)
-        return Row(case_id, expected.name, False,
+        return Row(case_id, expected.name, False, _index_list(index),
                    message=f"candidate is {candidate[index]} at index {_index_list(index)}")
     if expected.comparison == "rows-unordered":
         candidate, golden = _sorted_rows(candidate), _sorted_rows(golden)
@@ -616,9 +632,11 @@ def judge(case_id, expected, candidate_value):
         return Row(case_id, expected.name, True, message="no elements")
     error = np.abs(candidate - golden)
     allowed = expected.tolerance_abs + expected.tolerance_rel * np.abs(golden)
+    failing = np.count_nonzero(~(error <= allowed))
     index = np.unravel_index(np.argmax(_ratio(error, allowed)), golden.shape)
-    return Row(case_id, expected.name, bool(np.all(error <= allowed)), _index_list(index),
-               float(candidate[index]), float(golden[index]), float(error[index]), float(allowed[index]))
+    message = f"{failing} of {golden.size} elements outside the tolerance" if failing else ""
+    return Row(case_id, expected.name, failing == 0, _index_list(index), float(candidate[index]),
+               float(golden[index]), float(error[index]), float(allowed[index]), message)
 
 
 def _ratio(error, allowed):
@@ -676,7 +694,7 @@ def _unknown(golden, candidate):
             if not quantities:
                 unknown.append(Skip(case_id, None, "no such case in the golden files"))
             continue
-        unknown += [Skip(case_id, name, f"no such quantity in golden case {case_id}")
+        unknown += [Skip(case_id, name, "no such quantity in the golden case")
                     for name in quantities if name not in golden[case_id].expected]
     return unknown
 

@@ -229,7 +229,9 @@ class Judging(GoldenFixture):
         self.assertTrue(row.passed)
         self.assertEqual(row.index, [0])
         row = vg.judge("c", max_overlap, [1.1, 2.29, 3.35])  # ratios 0.5, 0.97, 0.875
-        self.assertEqual((row.index, row.candidate, row.golden), ([1], 2.29, 2.0))
+        self.assertEqual((row.index, row.candidate, row.golden, row.message), ([1], 2.29, 2.0, ""))
+        row = vg.judge("c", max_overlap, [1.3, 2.0, 3.5])  # ratios 1.5, 0, 1.25
+        self.assertEqual((row.passed, row.index, row.message), (False, [0], "2 of 3 elements outside the tolerance"))
 
     def test_error_with_nothing_allowed_is_infinitely_bad(self):
         stress = self.golden["packing-1"].expected["stress"]  # tolerance 0 + 1e-12 |g|: off-diagonal allowed 0
@@ -243,8 +245,7 @@ class Judging(GoldenFixture):
     def test_shape_mismatch_fails_naming_both_shapes(self):
         row = vg.judge("c", self.golden["collision-b"].expected["max_overlap"], [1.0, 2.0])
         self.assertFalse(row.passed)
-        self.assertIn("[2]", row.message)
-        self.assertIn("[3]", row.message)
+        self.assertEqual(row.message, "shape (2,) differs from the golden shape (3,)")
         self.assertIsNone(row.candidate)
         self.assertIsNone(row.error)
 
@@ -256,8 +257,8 @@ class Judging(GoldenFixture):
         max_overlap = self.golden["collision-b"].expected["max_overlap"]
         row = vg.judge("c", max_overlap, [1.0, np.nan, 3.0])
         self.assertFalse(row.passed)
-        self.assertIn("nan", row.message)
-        self.assertIn("[1]", row.message)
+        self.assertEqual((row.index, row.message), ([1], "candidate is nan at index [1]"))
+        self.assertIsNone(row.candidate)
         self.assertFalse(vg.judge("c", max_overlap, [1.0, np.inf, 3.0]).passed)
 
     def test_rows_unordered_sorts_rows_first(self):
@@ -370,6 +371,27 @@ class Malformed(GoldenFixture):
         def edit(f):
             f["cases/collision-b/expected/max_overlap/value"][1] = np.nan
         self.assert_malformed(edit, "/cases/collision-b/expected/max_overlap/value", "NaN")
+
+    def test_rows_unordered_scalar(self):
+        self.assert_malformed(lambda f: f["cases/collision-b/expected/e"].attrs.__setitem__("comparison", "rows-unordered"),
+                              "/cases/collision-b/expected/e", "scalar")
+
+    def test_case_without_expected_quantities(self):
+        def edit(f):
+            for name in list(f["cases/collision-b/expected"]):
+                del f["cases/collision-b/expected"][name]
+        self.assert_malformed(edit, "/cases/collision-b/expected", "no expected quantity")
+
+    def test_file_without_cases(self):
+        def edit(f):
+            for name in list(f["cases"]):
+                del f["cases"][name]
+        self.assert_malformed(edit, "/cases", "no case")
+
+    def test_boundary_of_two_axes(self):
+        self.assert_malformed(
+            lambda f: f["cases/collision-a/input/particles/all/box"].attrs.__setitem__("boundary", "periodic periodic"),
+            "/cases/collision-a/input/particles/all/box", "boundary")
 
     def test_missing_value(self):
         self.assert_malformed(lambda f: f["cases/collision-b/expected/e"].__delitem__("value"),
