@@ -31,3 +31,5 @@ target_precompile_headers(veridem_core PRIVATE veridem/linalg.hpp)
 add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/cli/collide_command.cpp
                        veridem/cli/moduli_command.cpp)
 target_link_libraries(veridem PRIVATE veridem_core veridem_reference CLI11::CLI11)
+target_sources(veridem PRIVATE veridem/cli/check_command.cpp)  # veridem check: golden/cpp's checker
+target_link_libraries(veridem PRIVATE veridem_golden::veridem_golden)

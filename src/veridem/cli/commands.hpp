@@ -32,5 +32,6 @@ inline void add_precision_option(CLI::App& command, Precision& into, const std::
 Command add_run_command(CLI::App& app);
 Command add_collide_command(CLI::App& app);
 Command add_moduli_command(CLI::App& app);
+Command add_check_command(CLI::App& app);
 
 }  // namespace veridem::cli
