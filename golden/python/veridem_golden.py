@@ -248,7 +248,7 @@ class _Reader:
 
     def float_attribute(self, obj, name):
         value = np.asarray(self.attribute(obj, name))
-        if value.shape not in ((), (1,)) or value.dtype.kind != "f":
+        if value.shape not in ((), (1,)) or value.dtype != np.float64:
             raise self.error(obj, f"attribute {name!r} is not a float64 scalar")
         return float(value.reshape(()))
 

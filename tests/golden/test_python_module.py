@@ -2,9 +2,10 @@
 
 Small synthetic golden and candidate files are built with h5py in a temporary directory. When real
 golden files exist in golden/v1, they are all loaded, and a candidate made of their own values must
-pass everything while one perturbed by 10x its tolerance must fail.
+pass everything while one perturbed by 10x its tolerance must fail. Given the veridem binary, the
+module's JSON and exit status must equal `veridem check`'s on the same files.
 
-Run by ctest as: /usr/bin/python3 test_python_module.py
+Run by ctest as: /usr/bin/python3 test_python_module.py [VERIDEM_BINARY]
 """
 import json
 import subprocess
@@ -20,6 +21,7 @@ import numpy as np
 REPOSITORY = Path(__file__).resolve().parents[2]
 MODULE = REPOSITORY / "golden" / "python" / "veridem_golden.py"
 REAL_GOLDEN = REPOSITORY / "golden" / "v1"
+VERIDEM = sys.argv[1] if len(sys.argv) > 1 else None
 sys.path.insert(0, str(MODULE.parent))
 import veridem_golden as vg  # noqa: E402
 
@@ -355,6 +357,11 @@ class Malformed(GoldenFixture):
         self.assert_malformed(lambda f: f["cases/collision-a/expected/e"].attrs.__delitem__("tolerance_abs"),
                               "/cases/collision-a/expected/e", "tolerance_abs")
 
+    def test_tolerance_in_single_precision(self):
+        self.assert_malformed(
+            lambda f: f["cases/collision-a/expected/e"].attrs.__setitem__("tolerance_rel", np.float32(0.5)),
+            "/cases/collision-a/expected/e", "float64")
+
     def test_tolerance_of_the_wrong_type(self):
         self.assert_malformed(lambda f: f["cases/collision-a/expected/e"].attrs.__setitem__("tolerance_rel", "0.1"),
                               "/cases/collision-a/expected/e", "tolerance_rel")
@@ -527,6 +534,61 @@ class CommandLine(GoldenFixture):
         self.assertIn("force_end: the force-end contact law", result.stdout)
 
 
+@unittest.skipUnless(VERIDEM, "no veridem binary given")
+class AgreesWithVeridemCheck(GoldenFixture):
+    """The two checkers give the same JSON (every field) and exit status on the same files."""
+
+    def assert_same(self, values, scheme=VV, edit_golden=None, edit_candidate=None):
+        path = self.candidate(values, scheme)
+        if edit_golden:
+            with h5py.File(self.golden_dir / "collisions.h5", "a") as f:
+                edit_golden(f)
+        if edit_candidate:
+            with h5py.File(path, "a") as f:
+                edit_candidate(f)
+        arguments = ["check", str(path), "--golden", str(self.golden_dir), "--json"]
+        python = subprocess.run(["/usr/bin/python3", str(MODULE), *arguments], capture_output=True, text=True)
+        cpp = subprocess.run([VERIDEM, *arguments], capture_output=True, text=True)
+        self.assertEqual(python.returncode, cpp.returncode, python.stderr + cpp.stderr)
+        if python.returncode != 2:
+            self.assertEqual(json.loads(python.stdout), json.loads(cpp.stdout))
+        return python.returncode
+
+    def test_everything_passes(self):
+        self.assertEqual(self.assert_same(self.all_values()), 0)
+
+    def test_every_kind_of_failure(self):
+        values = self.all_values()
+        values["collision-a"]["e"] = np.nan
+        values["collision-b"]["max_overlap"] = [1.0, 2.0]
+        values["collision-b"]["typo"] = 1.0
+        values["packing-1"]["contact_pairs"] = [[1, 2], [0, 1], [0, 3]]
+        values["packing-1"]["stress"] = np.eye(3) + 1e-300
+        values["no-such-case"] = {"e": 1.0}
+        values["empty-case"] = {}
+        self.assertEqual(self.assert_same(values, scheme="leapfrog"), 1)
+
+    def test_worst_elements_and_shape_one_scalars(self):
+        values = self.all_values()
+        values["collision-a"]["e"] = [0.8]
+        values["collision-b"]["max_overlap"] = [1.3, 2.0, 3.5]
+        values["collision-b"]["e"] = -2.25
+        self.assertEqual(self.assert_same(values), 1)
+
+    def test_partial_and_integer_candidates(self):
+        pairs = np.array([[0, 2], [1, 2], [0, 1]], dtype=np.int64)
+        self.assertEqual(self.assert_same({"collision-b": {"e": -2.0}},
+                                          edit_candidate=lambda f: f.__setitem__("cases/packing-1/contact_pairs", pairs)), 0)
+
+    def test_nothing_compared(self):
+        self.assertEqual(self.assert_same({}), 1)
+
+    def test_malformed_golden_file(self):
+        self.assertEqual(self.assert_same(
+            self.all_values(),
+            edit_golden=lambda f: f["cases/collision-a/expected/e"].attrs.__setitem__("tolerance_rel", -1.0)), 2)
+
+
 @unittest.skipUnless(sorted(REAL_GOLDEN.glob("*.h5")), "no golden files in golden/v1 yet")
 class RealGoldenFiles(unittest.TestCase):
     """The shipped golden files load, pass against their own values and catch a 10x-tolerance error."""
@@ -580,4 +642,4 @@ class RealGoldenFiles(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    unittest.main(argv=sys.argv[:1])
