@@ -6,6 +6,7 @@ add_executable(unit_tests
   test_tensor_invariants.cpp
   test_box_deformation.cpp
   test_state_reader.cpp
+  test_golden_start.cpp
   test_shipped_scenes.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(unit_tests PRIVATE VERIDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -106,7 +106,7 @@ void fraction(const Reader& r, const Number& n, const std::string& key) {
 
 constexpr std::string_view top_keys[] = {"seed",      "precision", "start",  "particles", "box",
                                          "effects",   "time_step", "probes", "stages",    "output"};
-constexpr std::string_view start_keys[] = {"file", "stage"};
+constexpr std::string_view start_keys[] = {"file", "stage", "golden", "case"};
 constexpr std::string_view probe_keys[] = {"amplitude", "unbalanced_force", "max_duration"};
 constexpr std::string_view particle_keys[] = {"count", "density", "radius", "list"};
 constexpr std::string_view radius_keys[] = {"distribution", "mean", "width_ratio"};
@@ -329,9 +329,21 @@ void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at
 void read_start(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
   r.only_keys(t, "[start]", start_keys);
   const toml::node* file = t.get("file");
-  if (!file) r.fail(at, "missing key 'file' in [start] (a veridem run file with saved states)");
-  StartSpec start{r.string(*file, "file"), "", at};
-  if (const toml::node* stage = t.get("stage")) start.stage = r.string(*stage, "stage");
+  const toml::node* golden = t.get("golden");
+  if (!file == !golden)
+    r.fail(at, "[start] needs exactly one of 'file' (a veridem run file with saved states) or 'golden' (a golden file, with 'case')");
+  StartSpec start{"", "", "", "", at};
+  if (file) {
+    start.file = r.string(*file, "file");
+    if (const toml::node* c = t.get("case")) r.fail(*c, "'case' goes with 'golden', not with 'file'");
+    if (const toml::node* stage = t.get("stage")) start.stage = r.string(*stage, "stage");
+  } else {
+    start.golden = r.string(*golden, "golden");
+    if (const toml::node* stage = t.get("stage")) r.fail(*stage, "'stage' goes with 'file', not with 'golden'");
+    const toml::node* c = t.get("case");
+    if (!c) r.fail(at, "missing key 'case' in [start]: the golden case whose initial state to start from");
+    start.case_id = r.string(*c, "case");
+  }
   scene.start = start;
 }
 
@@ -409,6 +421,8 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     read_box(r, section("box"), r.place(*root.get("box")), scene);
   }
   read_effects(r, section("effects"), r.place(*root.get("effects")), scene);
+  if (scene.start && !scene.start->golden.empty() && !root.get("time_step"))
+    r.fail(top, "missing section [time_step]: a scene starting from a golden case needs it (the case has no dt)");
   if (!scene.start || root.get("time_step"))
     read_time_step(r, section("time_step"), r.place(*root.get("time_step")), scene);
   if (const toml::node* probes = root.get("probes")) read_probes(r, r.table(*probes, "probes"), scene);

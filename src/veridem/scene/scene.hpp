@@ -82,11 +82,15 @@ struct Stage {
   bool has(const std::string& key) const { return values.count(key) != 0; }
 };
 
-// A scene may start from a state saved by an earlier run instead of
-// [particles] and [box]: particles, box and time come from the file.
+// A scene may start from a state instead of [particles] and [box]: the
+// state saved by an earlier run (file, stage), or the initial state of a
+// golden case (golden, case_id; docs/golden-format.md).  Paths are relative
+// to the working directory (as [output] file).
 struct StartSpec {
-  std::string file;   // a veridem run file; a relative path is relative to the working directory (as [output] file)
-  std::string stage;  // its stage name, e.g. "9_compress"; empty: the last stage
+  std::string file;     // a veridem run file
+  std::string stage;    // its stage name, e.g. "9_compress"; empty: the last stage
+  std::string golden;   // or: a veridem golden file ...
+  std::string case_id;  // ... and the case whose input/particles/all state to start from
   SourcePlace where;
 };
 
