@@ -5,6 +5,7 @@ find_package(Boost 1.74 REQUIRED CONFIG)             # Boost::headers (Multiprec
 find_package(HDF5 1.10 REQUIRED COMPONENTS C)        # HDF5::HDF5
 find_package(tomlplusplus 3 REQUIRED)                # tomlplusplus::tomlplusplus
 find_package(CLI11 2 REQUIRED CONFIG)                # CLI11::CLI11
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)   # OpenSSL::Crypto (sha256 of golden files)
 
 if(VERIDEM_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)                  # GTest::gtest_main

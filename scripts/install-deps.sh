@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libboost-dev
   libgtest-dev librapidcheck-dev libbenchmark-dev
   libhdf5-dev hdf5-tools
-  libtomlplusplus-dev libcli11-dev
+  libtomlplusplus-dev libcli11-dev libssl-dev
   python3-numpy python3-h5py python3-matplotlib
 )
 

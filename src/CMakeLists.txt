@@ -28,8 +28,20 @@ target_link_libraries(veridem_core PUBLIC veridem_flags Eigen3::Eigen Boost::hea
                       tomlplusplus::tomlplusplus quadmath)  # quadmath: float128, ships with GCC
 target_precompile_headers(veridem_core PRIVATE veridem/linalg.hpp)
 
+# The generator of the golden datasets (docs/golden-format.md): builds cases
+# with the simulator and the independent references, writes golden/.
+add_library(veridem_golden_generator STATIC
+  veridem/golden/families.cpp
+  veridem/golden/collisions.cpp
+  veridem/golden/scene_text.cpp
+  veridem/golden/golden_file.cpp
+  veridem/golden/manifest.cpp
+  veridem/golden/generate.cpp)
+target_link_libraries(veridem_golden_generator PUBLIC veridem_core veridem_reference OpenSSL::Crypto)
+
 add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/cli/collide_command.cpp
-                       veridem/cli/moduli_command.cpp)
-target_link_libraries(veridem PRIVATE veridem_core veridem_reference CLI11::CLI11)
+                       veridem/cli/moduli_command.cpp
+                       veridem/cli/golden_command.cpp)
+target_link_libraries(veridem PRIVATE veridem_core veridem_reference veridem_golden_generator CLI11::CLI11)
 target_sources(veridem PRIVATE veridem/cli/check_command.cpp)  # veridem check: golden/cpp's checker
 target_link_libraries(veridem PRIVATE veridem_golden::veridem_golden)

@@ -33,5 +33,6 @@ Command add_run_command(CLI::App& app);
 Command add_collide_command(CLI::App& app);
 Command add_moduli_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
+Command add_golden_command(CLI::App& app, int argc, char** argv);
 
 }  // namespace veridem::cli

@@ -13,12 +13,14 @@ int main(int argc, char** argv) {
   const veridem::cli::Command collide = veridem::cli::add_collide_command(app);
   const veridem::cli::Command moduli = veridem::cli::add_moduli_command(app);
   const veridem::cli::Command check = veridem::cli::add_check_command(app);
+  const veridem::cli::Command golden = veridem::cli::add_golden_command(app, argc, argv);
   CLI11_PARSE(app, argc, argv);
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("collide")) return collide();
     if (app.got_subcommand("moduli")) return moduli();
     if (app.got_subcommand("check")) return check();
+    if (app.got_subcommand("golden")) return golden();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "veridem: error: %s\n", e.what());
     return 1;

@@ -241,6 +241,12 @@ double InputFile::read_float64_attribute(const std::string& object, const std::s
   return value;
 }
 
+void InputFile::copy(const std::string& object, const Node& destination, const std::string& name) const {
+  SilentErrors quiet;
+  if (!exists(object)) throw error("no object " + object + " to copy");
+  require(H5Ocopy(file_.id(), object.c_str(), destination.id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), "copy " + object);
+}
+
 Handle InputFile::open_dataset(const std::string& dataset) const {
   if (!exists(dataset)) throw error("no dataset " + dataset);
   const hid_t id = H5Dopen2(file_.id(), dataset.c_str(), H5P_DEFAULT);

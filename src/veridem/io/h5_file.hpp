@@ -84,6 +84,8 @@ class InputFile {
   std::string read_string(const std::string& dataset) const;            // scalar, variable or fixed length
   std::string read_string_attribute(const std::string& object, const std::string& name) const;
   double read_float64_attribute(const std::string& object, const std::string& name) const;
+  // Copies an object (a group with everything below it) into `destination` under `name`.
+  void copy(const std::string& object, const Node& destination, const std::string& name) const;
 
  private:
   Handle open_dataset(const std::string& dataset) const;

@@ -1,0 +1,325 @@
+// Golden family "collisions": head-on collisions of two free spheres over
+// radius pairs x damping x contact end x time step.
+//
+// Per case the expected values are
+//   e, t_c, max_overlap   the exact two-body solution (reference/two_body_collision.hpp,
+//                         50 digits) of exactly the stored inputs, with the a-priori
+//                         first-order bound at this dt as tolerance (docs/verification.md,
+//                         "Contacts, collisions, time step"): any consistent scheme passes;
+//   position, velocity    veridem's velocity-Verlet trajectory in double at every step,
+//                         with a round-off tolerance: a code with the same scheme matches it.
+// Before writing, the generator checks that veridem's own trajectory meets
+// the dt bound, so a bound that did not hold would stop the generator.
+#include "reference/two_body_collision.hpp"
+#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/pair_timescales.hpp"
+#include "veridem/golden/families.hpp"
+#include "veridem/golden/scene_text.hpp"
+#include "veridem/golden/widen.hpp"
+#include "veridem/integrate/velocity_verlet.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace veridem::golden {
+namespace {
+
+struct Spec {
+  std::string r1, r2;       // [m]
+  std::string gamma, gamma_b;  // [kg/s]
+  std::string end;          // "overlap" or "force"
+  int divisor;              // dt = t_c / divisor
+  bool oblique;             // line of centres along (1, 2, 2)/3 instead of x
+};
+
+const std::string k_text = "1e8", density_text = "2000", v0_text = "1";
+
+std::string millimetres(const std::string& r) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", std::stod(r) * 1000);
+  return text;
+}
+
+std::string id_of(const Spec& s) {
+  return "collision-" + millimetres(s.r1) + "+" + millimetres(s.r2) + "mm-gamma" + s.gamma + "-gammab" + s.gamma_b + "-" +
+         s.end + "-dt" + std::to_string(s.divisor) + (s.oblique ? "-oblique" : "");
+}
+
+// The damping of a pair that has the damping ratio zeta = eta/omega0, to
+// three significant digits (a short decimal that every code reads exactly).
+std::string damping_for_ratio(const std::string& r1, const std::string& r2, double zeta) {
+  const double rho = std::stod(density_text), k = std::stod(k_text);
+  const double m1 = sphere_volume(std::stod(r1)) * rho, m2 = sphere_volume(std::stod(r2)) * rho;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", 2 * zeta * std::sqrt(k * reduced_mass(m1, m2)));
+  return text;
+}
+
+std::vector<Spec> specs() {
+  std::vector<Spec> all;
+  const std::vector<std::pair<std::string, std::string>> pairs{{"0.5e-3", "0.5e-3"}, {"0.5e-3", "1.5e-3"}, {"1e-3", "1e-3"}};
+  for (int divisor : {50, 200})
+    for (const auto& [r1, r2] : pairs) {
+      const std::string strong = damping_for_ratio(r1, r2, 0.85), over = damping_for_ratio(r1, r2, 1.5);
+      all.push_back({r1, r2, "0", "0", "overlap", divisor, false});
+      for (const std::string end : {"overlap", "force"}) {
+        all.push_back({r1, r2, "1", "0", end, divisor, false});
+        all.push_back({r1, r2, "1", "0.1", end, divisor, false});
+        all.push_back({r1, r2, strong, "0", end, divisor, false});
+      }
+      all.push_back({r1, r2, over, "0", "force", divisor, false});
+    }
+  all.push_back({"0.5e-3", "0.5e-3", "1", "0.1", "overlap", 50, true});
+  all.push_back({"0.5e-3", "1.5e-3", "1", "0.1", "force", 50, true});
+  return all;
+}
+
+// The starting state: the spheres a surface gap of 3/10 of an undamped half
+// period plus a third of a step of approach apart, so that contact starts
+// inside a step whatever dt divides (an onset on a step would make the step
+// of first contact a matter of round-off); centred in a periodic cube of
+// edge 4 (r1 + r2), zero total momentum.
+System<double> initial_state(const Spec& s, double half_period, double dt) {
+  const double r1 = std::stod(s.r1), r2 = std::stod(s.r2), rho = std::stod(density_text), v0 = std::stod(v0_text);
+  System<double> sys;
+  const double edge = 4 * (r1 + r2), middle = edge / 2;
+  sys.box.reference_edges = Vec3<double>(edge, edge, edge);
+  const Vec3<double> n = s.oblique ? Vec3<double>(1.0 / 3, 2.0 / 3, 2.0 / 3) : Vec3<double>(1, 0, 0);
+  const double distance = r1 + r2 + v0 * (half_period * 3 / 10 + dt / 3);
+  const double m1 = sphere_volume(r1) * rho, m2 = sphere_volume(r2) * rho;
+  const Vec3<double> centre(middle, middle, middle);
+  sys.particles.position = {centre - (distance / 2) * n, centre + (distance / 2) * n};
+  sys.particles.velocity = {(v0 * m2 / (m1 + m2)) * n, (-v0 * m1 / (m1 + m2)) * n};
+  sys.particles.radius = {r1, r2};
+  sys.particles.mass = {m1, m2};
+  return sys;
+}
+
+// The state after every step: x1, x2, v1, v2 (3 components each).
+template <class T> using Trajectory = std::vector<std::array<Vec3<T>, 4>>;
+
+template <class T> std::array<Vec3<T>, 4> row(const System<T>& s) {
+  return {s.particles.position[0], s.particles.position[1], s.particles.velocity[0], s.particles.velocity[1]};
+}
+
+// Runs `steps` steps, or (steps = 0) until the spheres have separated after
+// their contact, plus two steps.
+template <class M, class T>
+Trajectory<T> simulate(const System<T>& start, const typename M::template Params<T>& params, const T& dt, std::size_t steps) {
+  Simulation<M, T> sim(start, params, dt);
+  Trajectory<T> t{row(sim.system())};
+  auto overlap = [&]() {
+    const auto& p = sim.system().particles;
+    return p.radius[0] + p.radius[1] - minimum_image(p.position[0], p.position[1], sim.system().box.edges()).norm();
+  };
+  bool touched = false;
+  std::size_t extra = 0;
+  for (std::size_t step = 1; steps ? step <= steps : extra < 2; ++step) {
+    if (step > 1000000) throw std::runtime_error("golden collisions: the spheres did not separate");
+    sim.step();
+    t.push_back(row(sim.system()));
+    if (overlap() > 0) touched = true;
+    else if (touched) ++extra;
+  }
+  return t;
+}
+
+struct Measured {
+  double e, t_c, max_overlap;
+};
+
+// e, t_c and max_overlap from a trajectory, by the rule of
+// docs/golden-format.md (crossings interpolated linearly).
+Measured measure(const Trajectory<double>& t, const System<double>& s, double dt, double k, double gamma, bool force_end) {
+  const double contact = s.particles.radius[0] + s.particles.radius[1];
+  struct Sample {
+    double time, overlap, rate, force;
+  };
+  std::vector<Sample> samples;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const Vec3<double> l = minimum_image(t[i][0], t[i][1], s.box.edges());
+    const double rate = (t[i][2] - t[i][3]).dot(l / l.norm());
+    const double overlap = contact - l.norm();
+    samples.push_back({double(i) * dt, overlap, rate, k * overlap + gamma * rate});
+  }
+  auto crossing = [](const Sample& a, const Sample& b, double Sample::*of) {
+    const double w = (a.*of) / ((a.*of) - (b.*of));
+    return std::pair{a.time + w * (b.time - a.time), a.rate + w * (b.rate - a.rate)};
+  };
+  Measured m{0, 0, 0};
+  std::size_t i = 1;
+  while (i < samples.size() && !(samples[i - 1].overlap <= 0 && samples[i].overlap > 0)) ++i;
+  const auto [t_start, u_start] = crossing(samples[i - 1], samples[i], &Sample::overlap);
+  for (; i < samples.size(); ++i) {
+    m.max_overlap = std::max(m.max_overlap, samples[i].overlap);
+    if (force_end ? samples[i].force <= 0 : samples[i].overlap <= 0) break;
+  }
+  if (i == samples.size()) throw std::runtime_error("golden collisions: the contact did not end in the trajectory");
+  const auto [t_end, u_end] = crossing(samples[i - 1], samples[i], force_end ? &Sample::force : &Sample::overlap);
+  m.t_c = t_end - t_start;
+  m.e = -u_end / u_start;
+  return m;
+}
+
+// The exact solution for exactly the stored double inputs (masses, rates,
+// positions as the candidate reads them).
+reference::CollisionResult exact(const System<double>& s, double k, double gamma, double gamma_b, bool force_end) {
+  using R = reference::Real;
+  using std::sqrt;
+  const auto& p = s.particles;
+  R d2 = 0, u1 = 0, u2 = 0;
+  for (int c = 0; c < 3; ++c) d2 += (R(p.position[1][c]) - R(p.position[0][c])) * (R(p.position[1][c]) - R(p.position[0][c]));
+  const R distance = sqrt(d2);
+  for (int c = 0; c < 3; ++c) {
+    const R n = (R(p.position[1][c]) - R(p.position[0][c])) / distance;
+    u1 += R(p.velocity[0][c]) * n;
+    u2 += R(p.velocity[1][c]) * n;
+  }
+  reference::CollisionSetup x;
+  x.r1 = p.radius[0], x.r2 = p.radius[1], x.m1 = p.mass[0], x.m2 = p.mass[1];
+  x.k = k, x.gamma = gamma, x.gamma_b = gamma_b;
+  x.gap = distance - x.r1 - x.r2, x.v1 = u1, x.v2 = u2;
+  x.end = force_end ? reference::ContactEnd::force : reference::ContactEnd::overlap;
+  return reference::collide(x);
+}
+
+template <class T> std::vector<bin50> flatten_rows(const Trajectory<T>& t, int first) {
+  std::vector<bin50> v;
+  for (const auto& r : t)
+    for (int p = first; p < first + 2; ++p)
+      for (int c = 0; c < 3; ++c) v.push_back(bin50(r[p][c]));
+  return v;
+}
+
+// The largest |double - float128| over the trajectory's elements.
+double largest_difference(const std::vector<bin50>& a, const std::vector<bin50>& b) {
+  double worst = 0;
+  using std::abs;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, double(abs(a[i] - b[i])));
+  return worst;
+}
+
+template <class M> Case make_case(const Spec& spec) {
+  const bool force_end = spec.end == "force";
+  const double k = std::stod(k_text), gamma = std::stod(spec.gamma), gamma_b = std::stod(spec.gamma_b);
+  const double rho = std::stod(density_text);
+  const double m1 = sphere_volume(std::stod(spec.r1)) * rho, m2 = sphere_volume(std::stod(spec.r2)) * rho;
+  const double m_red = reduced_mass(m1, m2), m_light = std::min(m1, m2);
+  const double half_period = pi<double>() / std::sqrt(k / m_red);
+  double t_c = contact_duration(m_red, k, gamma);
+  if (std::isnan(t_c)) t_c = half_period;  // over-damped: no oscillation; the undamped half period sets dt
+  const double dt = t_c / spec.divisor;
+  const System<double> start = initial_state(spec, half_period, dt);
+
+  const auto params = make_params<M>(k, gamma, gamma_b);
+  const Trajectory<double> path = simulate<M>(start, params, dt, 0);
+  const Trajectory<float128> wide = simulate<M>(widen<float128>(start), make_params<M>(float128(k), float128(gamma), float128(gamma_b)),
+                                                float128(dt), path.size() - 1);
+  const reference::CollisionResult x = exact(start, k, gamma, gamma_b, force_end);
+  const Measured own = measure(path, start, dt, k, gamma, force_end);
+
+  Case c;
+  c.id = id_of(spec);
+  c.kind = "collision";
+  c.comment = "head-on collision of spheres of radius " + millimetres(spec.r1) + " and " + millimetres(spec.r2) +
+              " mm at 1 m/s, gamma = " + spec.gamma + ", gamma_b = " + spec.gamma_b + " kg/s, contact end " + spec.end +
+              ", dt = t_c/" + std::to_string(spec.divisor) + (spec.oblique ? ", line of centres (1, 2, 2)/3" : "");
+  c.flags = {"collision", spec.r1 == spec.r2 ? "equal-masses" : "unequal-masses", spec.end + "-end",
+             spec.divisor == 50 ? "coarse-dt" : "fine-dt", "trajectory"};
+  if (spec.oblique) c.flags.push_back("oblique");
+  if (gamma == 0 && gamma_b == 0) c.flags.push_back("undamped");
+  if (gamma > 0) c.flags.push_back("dashpot");
+  if (gamma_b > 0) c.flags.push_back("background");
+  const double zeta = gamma / (2 * m_red) / std::sqrt(k / m_red);
+  if (zeta > 1) c.flags.push_back("overdamped");
+  else if (zeta > 0.5) c.flags.push_back("strong-damping");
+  c.state = start;
+  c.parameters = {{"k", k, k_text, "kg/s^2"},      {"gamma", gamma, spec.gamma, "kg/s"},
+                  {"gamma_b", gamma_b, spec.gamma_b, "kg/s"}, {"density", rho, density_text, "kg/m^3"},
+                  {"approach_speed", std::stod(v0_text), v0_text, "m/s"}, {"dt", dt, to_decimal(dt), "s"},
+                  {"steps", double(path.size() - 1), std::to_string(path.size() - 1), "1"}};
+  c.text_parameters = {{"contact_end", spec.end}};
+  c.scene = "# golden case " + c.id + ": " + c.comment + "\nprecision = \"double\"\n\n" + toml_particles(start, density_text) + "\n" +
+            toml_model(k_text, spec.gamma, spec.gamma_b, spec.end, dt) + "\n[[stages]]\ntype = \"run\"\nduration = " +
+            to_decimal((double(path.size() - 1) - 0.5) * dt) + "\n\n[output]\nsample_every = 1\n";
+
+  // The a-priori bound (docs/verification.md): dashpot jumps, background lag,
+  // Verlet phase error, round-off floor.
+  const double omega0_dt = std::sqrt(k / m_red) * dt;
+  const double contact_steps = double(x.t_c) / dt;
+  const double floor = std::sqrt(contact_steps) * eps<double>() * 2 * double(start.particles.radius[0] + start.particles.radius[1]) /
+                       double(x.max_overlap);
+  const double first_order = gamma * dt / m_red * (1 + 1 / double(x.e)) + gamma_b * dt / m_light;
+  auto exact_quantity = [&](const char* name, const bin50& value, double rel, const char* units, const std::string& reason) {
+    Expected q;
+    q.name = name, q.shape = {}, q.value = {value}, q.precision = "bin50", q.units = units;
+    q.convention = "measured from the trajectory by the crossing rule of docs/golden-format.md";
+    q.oracle = "exact two-body solution of the stored inputs, 50 digits (reference/two_body_collision.hpp)";
+    q.tolerance_rel = rel, q.tolerance_reason = reason;
+    return q;
+  };
+  const double e_tol = first_order + omega0_dt * omega0_dt + floor;
+  // A trajectory error of relative size err in the overlap moves its zero by
+  // err delta_max / u_end: slow where the pair leaves slowly (small e).
+  const double sensitivity = double(x.max_overlap) / (double(x.e) * std::stod(v0_text) * double(x.t_c));
+  const double t_c_tol = 2 * dt / double(x.t_c) + (first_order + omega0_dt * omega0_dt) * sensitivity + floor;
+  const double peak_tol = first_order + omega0_dt * omega0_dt + floor;
+  // Where the bound exceeds a half (strong damping at a coarse dt), these
+  // would test nothing: only the trajectory is judged.
+  const bool judged = std::max({e_tol, t_c_tol, peak_tol}) < 0.5;
+  if (judged) {
+  c.expected.push_back(exact_quantity("e", x.e, e_tol, "1",
+                                      "first-order bound at this dt: gamma dt/m_red (1 + 1/e) + gamma_b dt/m_light + (omega0 dt)^2 + round-off floor"));
+  c.expected.push_back(exact_quantity("t_c", x.t_c, t_c_tol, "s",
+                                      "crossings interpolated across a kink (2 dt/t_c), plus the overlap error moving the end crossing by err delta_max/(e v0 t_c), + round-off floor"));
+  c.expected.push_back(exact_quantity("max_overlap", x.max_overlap, peak_tol, "m",
+                                      "sampled peak within (omega0 dt)^2/8 of the simulated one, which is within the phase and first-order damping errors"));
+  }
+  const Measured* m = &own;
+  if (judged && (std::abs(m->e / double(x.e) - 1) > e_tol || std::abs(m->t_c / double(x.t_c) - 1) > t_c_tol ||
+      std::abs(m->max_overlap / double(x.max_overlap) - 1) > peak_tol))
+    throw std::logic_error("golden collisions: veridem's own trajectory of " + c.id + " misses its dt bound: e " +
+                           std::to_string(m->e / double(x.e) - 1) + " (bound " + std::to_string(e_tol) + "), t_c " +
+                           std::to_string(m->t_c / double(x.t_c) - 1) + " (" + std::to_string(t_c_tol) + "), max_overlap " +
+                           std::to_string(m->max_overlap / double(x.max_overlap) - 1) + " (" + std::to_string(peak_tol) + ")");
+
+  for (const auto& [name, first, units] : {std::tuple{"position", 0, "m"}, std::tuple{"velocity", 2, "m/s"}}) {
+    Expected q;
+    q.name = name, q.shape = {path.size(), 2, 3}, q.value = flatten_rows(path, first), q.units = units;
+    q.convention = std::string("row k is the state after k steps (row 0: the input); particle 0, 1; x, y, z") +
+                   (first == 0 ? ", positions inside [0, L)" : "");
+    q.oracle = "veridem, velocity Verlet (kick-drift-kick), forces from the half-step velocity, in double";
+    q.scheme = "velocity-verlet-halfstep";
+    const double roundoff = largest_difference(q.value, flatten_rows(wide, first));
+    double scale = 0;
+    for (const bin50& v : q.value) scale = std::max(scale, std::abs(double(v)));
+    q.tolerance_abs = std::max(10 * roundoff, 4 * eps<double>() * scale);
+    q.tolerance_reason = "10 x the round-off of this double trajectory (its largest deviation from the same scheme in float128 from the same inputs), at least 4 ulp of the largest value";
+    c.expected.push_back(q);
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<std::string> collision_ids() {
+  std::vector<std::string> ids;
+  for (const Spec& s : specs()) ids.push_back(id_of(s));
+  return ids;
+}
+
+std::vector<Case> collision_cases(const Selection& selection) {
+  std::vector<Case> cases;
+  for (const Spec& s : specs()) {
+    if (!selection.wants(id_of(s))) continue;
+    std::vector<std::string> effects{"linear_spring"};
+    if (s.gamma != "0") effects.push_back("normal_dashpot");
+    if (s.gamma_b != "0") effects.push_back("background_dissipation");
+    const ModelChoice choice = select_model(effects, s.end);
+    if (!choice.error.empty()) throw std::logic_error("golden collisions: " + choice.error);
+    cases.push_back(with_model(choice.index, [&]<class M>() { return make_case<M>(s); }));
+  }
+  return cases;
+}
+
+}  // namespace veridem::golden
