@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -154,7 +155,8 @@ class File {
     }
   }
 
-  // The names of a group's links, sorted; each valid UTF-8 without control characters.
+  // The names of a group's links, sorted; each a hard link whose name is
+  // valid UTF-8 without control characters.
   std::vector<std::string> children(const std::string& group) const {
     const SilentErrors silent;
     const Handle g = open_group(group);
@@ -173,6 +175,9 @@ class File {
         throw error(group, "cannot read the name of link " + std::to_string(i) + hdf5_says());
       name.resize(static_cast<std::size_t>(length));
       check_name(group, name);
+      H5L_info_t link;
+      if (H5Lget_info(g.get(), name.c_str(), &link, H5P_DEFAULT) < 0 || link.type != H5L_TYPE_HARD)
+        throw error(child_path(group, name), "is a soft or external link (only hard links are read)");
       names.push_back(std::move(name));
     }
     std::sort(names.begin(), names.end());
@@ -297,8 +302,9 @@ class File {
     require(type.get(), dataset, "cannot read the type");
     check_integer(type.get(), dataset);
     IntegerArray out;
-    out.shape = dataset_shape(d, dataset);
-    out.values.resize(element_count(out.shape, dataset));
+    std::size_t n;
+    std::tie(out.shape, n) = dataset_extent(d, dataset);
+    out.values.resize(n);
     if (!out.values.empty())
       require(H5Dread(d.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()), dataset, "cannot read");
     return out;
@@ -391,8 +397,9 @@ class File {
     const H5T_class_t kind = H5Tget_class(type.get());
     if (!any_real || (kind != H5T_FLOAT && kind != H5T_INTEGER) || H5Tget_size(type.get()) > 8) check_float64(type.get(), dataset);
     Array out;
-    out.shape = dataset_shape(d, dataset);
-    out.values.resize(element_count(out.shape, dataset));
+    std::size_t n;
+    std::tie(out.shape, n) = dataset_extent(d, dataset);
+    out.values.resize(n);
     if (!out.values.empty())
       require(H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()), dataset, "cannot read");
     return out;
@@ -429,19 +436,19 @@ class File {
     return n;
   }
 
-  // A dataset's shape, refusing storage that is not in this file (external,
-  // virtual) and datasets whose elements were never written.
-  std::vector<std::size_t> dataset_shape(const Handle& d, const std::string& dataset) const {
+  // A dataset's shape and element count, refusing absurd sizes, storage
+  // outside this file (external, virtual) and elements never written.
+  std::pair<std::vector<std::size_t>, std::size_t> dataset_extent(const Handle& d, const std::string& dataset) const {
+    const Handle space(H5Dget_space(d.get()), H5Sclose);
+    require(space.get(), dataset, "cannot read the dataspace");
+    std::vector<std::size_t> shape = extent(space.get(), dataset);
+    const std::size_t n = element_count(shape, dataset);
     const Handle plist(H5Dget_create_plist(d.get()), H5Pclose);
     require(plist.get(), dataset, "cannot read the creation properties");
     if (H5Pget_layout(plist.get()) == H5D_VIRTUAL || H5Pget_external_count(plist.get()) != 0)
       throw error(dataset, "keeps its data outside the file (virtual or external storage)");
-    const Handle space(H5Dget_space(d.get()), H5Sclose);
-    require(space.get(), dataset, "cannot read the dataspace");
-    std::vector<std::size_t> shape = extent(space.get(), dataset);
-    const bool empty = std::find(shape.begin(), shape.end(), std::size_t{0}) != shape.end();
-    if (!empty && H5Dget_storage_size(d.get()) == 0) throw error(dataset, "holds no data (its elements were never written)");
-    return shape;
+    if (n != 0 && H5Dget_storage_size(d.get()) == 0) throw error(dataset, "holds no data (its elements were never written)");
+    return {std::move(shape), n};
   }
 
   // The strings of a scalar or one-dimensional string dataset or attribute,
