@@ -7,6 +7,7 @@ add_subdirectory(property)
 add_subdirectory(physics)
 add_subdirectory(moduli)
 add_subdirectory(cli)
+add_subdirectory(golden)
 
 # Studies: whole-protocol checks that take tens of minutes (label slow).
 add_test(NAME rate_halving COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/rate_halving.py $<TARGET_FILE:veridem>

@@ -1,0 +1,158 @@
+"""`veridem check` end to end on the synthetic fixture (golden_fixture.py):
+the table, the summary line, the JSON object of docs/golden-format.md and
+the exit statuses; and the same judgement as golden/python/veridem_golden.py.
+
+    /usr/bin/python3 test_check_cli.py VERIDEM
+"""
+import json
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+HERE = Path(__file__).parent
+sys.path.insert(0, str(HERE))
+import golden_fixture  # noqa: E402
+
+PYTHON_MODULE = HERE.parent.parent / "golden" / "python" / "veridem_golden.py"
+VERIDEM = None
+TOP_KEYS = ["golden", "candidate", "code", "scheme", "rows", "skipped", "unknown", "passed", "failed", "skipped_count"]
+ROW_KEYS = ["case", "quantity", "passed", "index", "candidate", "golden", "error", "allowed", "message"]
+
+
+class CheckCommand(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = Path(self.tmp.name)
+        golden_fixture.write_golden(self.dir / "golden")
+        self.candidate = self.dir / "candidate.h5"
+        golden_fixture.write_candidate(self.candidate)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def check(self, *extra, command=None):
+        command = command or [VERIDEM, "check"]
+        result = subprocess.run(command + [str(self.candidate), "--golden", str(self.dir / "golden"), *extra],
+                                capture_output=True, text=True, timeout=60)
+        return result.returncode, result.stdout, result.stderr
+
+    def check_json(self, command=None):
+        status, out, err = self.check("--json", command=command)
+        self.assertEqual(err, "")
+        return status, json.loads(out)
+
+    def set_value(self, case, quantity, value):
+        with h5py.File(self.candidate, "r+") as f:
+            del f[f"cases/{case}/{quantity}"]
+            f[f"cases/{case}/{quantity}"] = value
+
+    def test_a_passing_candidate(self):
+        status, out, _ = self.check()
+        self.assertEqual(status, 0)
+        lines = out.splitlines()
+        self.assertEqual(lines[1].split(), ["case", "quantity", "index", "candidate", "golden", "error", "allowed", "result"])
+        self.assertEqual(lines[-1], "7 passed, 0 failed, 0 skipped")
+        self.assertEqual(sum(line.endswith("PASS") for line in lines), 7)
+
+    def test_the_json_object(self):
+        status, report = self.check_json()
+        self.assertEqual(status, 0)
+        self.assertEqual(list(report), TOP_KEYS)
+        self.assertEqual(report["code"], "synthetic 1.0")
+        self.assertEqual(report["scheme"], "velocity-verlet-halfstep")
+        for row in report["rows"]:
+            self.assertEqual(list(row), ROW_KEYS)
+        e = next(row for row in report["rows"] if row["quantity"] == "e")
+        self.assertEqual((e["case"], e["passed"], e["index"], e["candidate"], e["golden"], e["error"], e["message"]),
+                         ("collision-head-on", True, [], 0.8, 0.8, 0, ""))
+        self.assertEqual(e["allowed"], 1e-3 * 0.8)
+        self.assertEqual((report["passed"], report["failed"], report["skipped_count"]), (7, 0, 0))
+
+    def test_a_failing_value(self):
+        self.set_value("collision-head-on", "e", 0.9)
+        status, out, _ = self.check()
+        self.assertEqual(status, 1)
+        self.assertTrue(out.splitlines()[-1].startswith("6 passed, 1 failed"))
+        row = next(line for line in out.splitlines() if line.startswith("collision-head-on  e "))
+        self.assertTrue(row.endswith("FAIL"))
+        self.assertIn("0.9", row)
+
+    def test_a_shape_mismatch_has_nulls(self):
+        self.set_value("packing-three", "stress", np.zeros((2, 3)))
+        status, report = self.check_json()
+        self.assertEqual(status, 1)
+        row = next(r for r in report["rows"] if r["quantity"] == "stress")
+        self.assertEqual([row[k] for k in ("passed", "candidate", "golden", "error", "allowed")], [False, None, None, None, None])
+        self.assertIn("(2, 3)", row["message"])
+        self.assertIn("(3, 3)", row["message"])
+
+    def test_another_scheme_skips(self):
+        with h5py.File(self.candidate, "r+") as f:
+            f.attrs["scheme"] = "leapfrog"
+        status, report = self.check_json()
+        self.assertEqual(status, 0)
+        self.assertEqual(report["skipped"], [{"case": "collision-head-on", "quantity": "position",
+                                              "reason": "scheme velocity-verlet-halfstep; the candidate's is leapfrog"}])
+        self.assertEqual(report["skipped_count"], 1)
+        _, out, _ = self.check()
+        self.assertEqual(out.splitlines()[-1], "6 passed, 0 failed, 1 skipped")
+
+    def test_unknown_entries_fail(self):
+        with h5py.File(self.candidate, "r+") as f:
+            f["cases/no-such-case/e"] = 1.0
+        status, report = self.check_json()
+        self.assertEqual(status, 1)
+        self.assertEqual(report["unknown"], [{"case": "no-such-case", "quantity": "e", "reason": "no such case in the golden files"}])
+        self.assertEqual(report["failed"], 1)
+
+    def test_a_missing_case_is_skipped_whole(self):
+        with h5py.File(self.candidate, "r+") as f:
+            del f["cases/packing-three"]
+        status, report = self.check_json()
+        self.assertEqual(status, 0)
+        self.assertEqual(report["skipped"], [{"case": "packing-three", "quantity": None, "reason": "not in the candidate"}])
+
+    def test_nothing_compared_exits_1(self):
+        with h5py.File(self.candidate, "r+") as f:
+            del f["cases"]
+            f.create_group("cases")
+        status, out, _ = self.check()
+        self.assertEqual(status, 1)
+        self.assertEqual(out.splitlines()[-1], "0 passed, 0 failed, 2 skipped")
+
+    def test_a_missing_golden_directory_exits_2(self):
+        result = subprocess.run([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "nowhere")],
+                                capture_output=True, text=True, timeout=60)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("nowhere: no such directory", result.stderr)
+
+    @unittest.skipUnless(PYTHON_MODULE.exists(), "no golden/python module")
+    def test_the_python_module_judges_alike(self):
+        """Both checkers of docs/golden-format.md give the same rows, skips, unknowns and status."""
+        self.set_value("collision-head-on", "e", 0.8 * (1 + 2e-3))
+        self.set_value("packing-three", "stress", np.full((3, 3), np.nan))
+        with h5py.File(self.candidate, "r+") as f:
+            f.attrs["scheme"] = "leapfrog"
+            f["cases/typo/e"] = 1.0
+        cpp_status, cpp = self.check_json()
+        py_status, py = self.check_json(command=["/usr/bin/python3", str(PYTHON_MODULE), "check"])
+        self.assertEqual(cpp_status, py_status)
+        for report in (cpp, py):
+            for row in report["rows"]:
+                del row["message"]  # worded differently
+            for entry in report["unknown"]:
+                del entry["reason"]
+        self.assertEqual(cpp["rows"], py["rows"])
+        self.assertEqual(cpp["skipped"], py["skipped"])
+        self.assertEqual(cpp["unknown"], py["unknown"])
+        self.assertEqual([cpp[k] for k in ("passed", "failed", "skipped_count")], [py[k] for k in ("passed", "failed", "skipped_count")])
+
+
+if __name__ == "__main__":
+    VERIDEM = sys.argv.pop(1)
+    unittest.main()
