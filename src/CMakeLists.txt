@@ -17,6 +17,7 @@ add_library(veridem_core STATIC
   veridem/protocol/run_scene.cpp
   veridem/protocol/collide.cpp
   veridem/moduli/measure.cpp
+  veridem/export/lammps_deck.cpp
   veridem/instantiate/run_float.cpp
   veridem/instantiate/run_double.cpp
   veridem/instantiate/run_long_double.cpp
@@ -44,4 +45,5 @@ add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/
                        veridem/cli/golden_command.cpp)
 target_link_libraries(veridem PRIVATE veridem_core veridem_reference veridem_golden_generator CLI11::CLI11)
 target_sources(veridem PRIVATE veridem/cli/check_command.cpp)  # veridem check: golden/cpp's checker
+target_sources(veridem PRIVATE veridem/cli/export_command.cpp)  # veridem export lammps
 target_link_libraries(veridem PRIVATE veridem_golden::veridem_golden)
