@@ -34,6 +34,9 @@ target_precompile_headers(veridem_core PRIVATE veridem/linalg.hpp)
 add_library(veridem_golden_generator STATIC
   veridem/golden/families.cpp
   veridem/golden/collisions.cpp
+  veridem/golden/packings.cpp
+  veridem/golden/lattices.cpp
+  veridem/golden/prepared_state.cpp
   veridem/golden/scene_text.cpp
   veridem/golden/golden_file.cpp
   veridem/golden/manifest.cpp

@@ -11,6 +11,18 @@ const std::vector<Family>& families() {
        "Verlet trajectory at every step with a round-off tolerance (for codes with the same scheme). Inputs: "
        "input/particles/all, input/parameters, input/scene. Format: docs/golden-format.md.",
        false, collision_ids, collision_cases},
+      {"packings",
+       "veridem golden cases: static packings of 2 to 1000 spheres. Each case gives the contact list, the net force on "
+       "every particle, stress, fabric, their invariants, coordination with and without rattlers, volume fraction and "
+       "elastic energy of its input configuration, computed by brute force in 50 digits, with the round-off of a double "
+       "code as tolerance. Inputs: input/particles/all, input/parameters (k), input/scene. Format: docs/golden-format.md.",
+       false, packing_ids, packing_cases},
+      {"lattices",
+       "veridem golden cases: ideal FCC and simple cubic lattices of equal spheres at overlaps 1e-4, 1e-3, 1e-2 of the "
+       "diameter. Each case gives the moduli B, A1, A2, G of eq. (3) and the pressure, in closed form (50 digits), with "
+       "tolerances that admit a secant strain probe of amplitude <= 1e-6. Inputs: input/particles/all, "
+       "input/parameters, input/scene. Format: docs/golden-format.md.",
+       false, lattice_ids, lattice_cases},
   };
   return all;
 }

@@ -45,3 +45,18 @@ struct Case {
 template <class T> std::vector<bin50> exact_values(const std::vector<T>& v) { return {v.begin(), v.end()}; }
 
 }  // namespace veridem::golden
+
+namespace veridem::golden {
+
+// An expected value with its tolerance; the other attributes keep their
+// defaults (scheme any, elementwise, stepwise, double).
+inline Expected expected(std::string name, std::vector<std::size_t> shape, std::vector<bin50> value, std::string units,
+                         std::string oracle, double tolerance_abs, double tolerance_rel, std::string reason) {
+  Expected q;
+  q.name = std::move(name), q.shape = std::move(shape), q.value = std::move(value), q.units = std::move(units);
+  q.oracle = std::move(oracle), q.tolerance_abs = tolerance_abs, q.tolerance_rel = tolerance_rel;
+  q.tolerance_reason = std::move(reason);
+  return q;
+}
+
+}  // namespace veridem::golden

@@ -1,0 +1,27 @@
+#include "veridem/golden/prepared_state.hpp"
+
+#include "veridem/protocol/stages.hpp"
+#include "veridem/protocol/starting_point.hpp"
+#include "veridem/scene/model_params.hpp"
+
+namespace veridem::golden {
+
+System<double> prepared_state(const std::string& scene_text, const std::string& name) {
+  const Scene scene = parse_scene(scene_text, name);
+  return with_model(scene.model_index, [&]<class M>() {
+    Start<double> start = starting_point<double>(scene);
+    Simulation<M, double> sim(std::move(start.system), model_params<M, double>(scene), start.dt);
+    Progress quiet(false);
+    const ProbeSettings<double> probes{scene.probes.amplitude.as<double>(),
+                                       {scene.probes.unbalanced_force.as<double>(), scene.probes.max_duration.as<double>()}};
+    StageRunner<M, double> runner(sim, scene.output.sample_every, probes, quiet);
+    for (std::size_t i = 0; i < scene.stages.size(); ++i) runner.run(scene.stages[i], i + 1);
+    System<double> s = sim.system();
+    s.box.reference_edges = s.box.edges();  // the state's own box, at zero strain
+    s.box.strain = Vec3<double>::Zero();
+    s.time = 0;
+    return s;
+  });
+}
+
+}  // namespace veridem::golden
