@@ -1,8 +1,8 @@
 """`veridem check` on malformed and hostile golden and candidate files.
 
 Each case damages one thing in a valid fixture (golden_fixture.py) and
-expects exit status 2 with a message naming the file and the object, within
-a time limit, and never a signal.  Random byte corruption may also be
+expects exit status 2 with a one-line message naming the file and the
+object (HDF5 itself prints nothing), within a time limit, and never a signal.  Random byte corruption may also be
 harmless, so there only "no crash, no hang" is required.
 
     /usr/bin/python3 test_hostile_inputs.py VERIDEM
@@ -239,7 +239,7 @@ def main():
             status, _, stderr = run(veridem, work)
             message = stderr.strip()
             missing = [n for n in [path.name] + needles if n not in message]
-            if status != 2 or missing:
+            if status != 2 or missing or len(message.splitlines()) != 1:  # one line: HDF5 printed nothing
                 failures.append(f"{what}: exit {status}, message {message!r} (lacks {missing})")
             else:
                 print(f"ok   {what}: {message}")

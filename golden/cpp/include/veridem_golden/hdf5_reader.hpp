@@ -212,14 +212,6 @@ class File {
     return collected.names;
   }
 
-  bool has_attribute(const std::string& object, const std::string& name) const {
-    const SilentErrors silent;
-    const Handle h = open(object);
-    const htri_t exists = H5Aexists(h.get(), name.c_str());
-    if (exists < 0) throw error(object, "cannot look up attribute " + name + hdf5_says());
-    return exists > 0;
-  }
-
   // A scalar (or one-element) string attribute.
   std::string string_attribute(const std::string& object, const std::string& name) const {
     std::vector<std::string> values = string_list_attribute(object, name);
