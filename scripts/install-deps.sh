@@ -10,6 +10,7 @@ packages=(
   libhdf5-dev hdf5-tools
   libtomlplusplus-dev libcli11-dev libssl-dev
   python3-numpy python3-h5py python3-matplotlib
+  lammps openmpi-bin  # the first code judged against the golden set (docs/lammps.md)
 )
 
 missing=()
