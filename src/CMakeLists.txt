@@ -36,6 +36,7 @@ add_library(veridem_golden_generator STATIC
   veridem/golden/collisions.cpp
   veridem/golden/packings.cpp
   veridem/golden/lattices.cpp
+  veridem/golden/energy.cpp
   veridem/golden/prepared_state.cpp
   veridem/golden/scene_text.cpp
   veridem/golden/golden_file.cpp

@@ -23,6 +23,12 @@ const std::vector<Family>& families() {
        "tolerances that admit a secant strain probe of amplitude <= 1e-6. Inputs: input/particles/all, "
        "input/parameters, input/scene. Format: docs/golden-format.md.",
        false, lattice_ids, lattice_cases},
+      {"energy",
+       "veridem golden cases: kinetic and elastic energy series of 128 spheres set moving near equilibrium, undamped "
+       "and damped, fixed box, compression and pure shear. The values are veridem's velocity-Verlet run in double, "
+       "comparable step by step for codes with the same scheme (round-off tolerance). Inputs: input/particles/all, "
+       "input/parameters, input/scene. Format: docs/golden-format.md.",
+       false, energy_ids, energy_cases},
   };
   return all;
 }

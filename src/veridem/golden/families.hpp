@@ -34,7 +34,5 @@ std::vector<std::string> lattice_ids();
 std::vector<Case> lattice_cases(const Selection& selection);
 std::vector<std::string> energy_ids();
 std::vector<Case> energy_cases(const Selection& selection);
-std::vector<std::string> moduli_ids();
-std::vector<Case> moduli_cases(const Selection& selection);
 
 }  // namespace veridem::golden
