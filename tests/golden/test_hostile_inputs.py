@@ -81,7 +81,7 @@ CANDIDATE = "candidate"
 CASES = [
     ("golden: not HDF5", GOLDEN, lambda p: write_bytes(p, b"this is not HDF5\n" * 100), ["not an HDF5 file"]),
     ("golden: empty file", GOLDEN, lambda p: write_bytes(p, b""), ["not an HDF5 file"]),
-    ("golden: truncated to half", GOLDEN, lambda p: truncate(p, 0.5), ["truncated or damaged"]),
+    ("golden: truncated to half", GOLDEN, lambda p: truncate(p, 0.5), ["cannot open", "truncated file"]),
     ("golden: truncated to 5%", GOLDEN, lambda p: truncate(p, 0.05), []),
     ("golden: wrong schema name", GOLDEN, lambda p: set_attr(p, "/", "schema", "veridem-gold"), ["/ attribute schema"]),
     ("golden: schema version 2.0", GOLDEN, lambda p: set_attr(p, "/", "schema_version", np.array([2, 0])),
@@ -181,7 +181,7 @@ CASES = [
      lambda p: shutil.copy(p, Path(p).with_name("collisions_copy.h5")), ["case id also in"]),
 
     ("candidate: not HDF5", CANDIDATE, lambda p: write_bytes(p, b"\x89HDF\r\n\x1a\n" + b"\0" * 50), []),
-    ("candidate: truncated", CANDIDATE, lambda p: truncate(p, 0.5), ["truncated or damaged"]),
+    ("candidate: truncated", CANDIDATE, lambda p: truncate(p, 0.5), ["cannot open", "truncated file"]),
     ("candidate: wrong format name", CANDIDATE, lambda p: set_attr(p, "/", "format", "veridem-golden"), ["/ attribute format"]),
     ("candidate: format version 2.0", CANDIDATE, lambda p: set_attr(p, "/", "format_version", np.array([2, 0])),
      ["/ attribute format_version"]),

@@ -138,7 +138,7 @@ class File {
     if (is_hdf5 == 0) throw error("not an HDF5 file");
     if (is_hdf5 < 0) throw error("cannot read the file" + hdf5_says());
     file_ = Handle(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (file_.get() < 0) throw error("cannot open: truncated or damaged HDF5 file" + hdf5_says());
+    if (file_.get() < 0) throw error("cannot open: a truncated, damaged or locked HDF5 file" + hdf5_says());
   }
 
   const std::string& path() const { return path_; }
