@@ -31,7 +31,9 @@ malformed, as `veridem check` does.
 import argparse
 import json
 import math
+import os
 import sys
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -203,47 +205,111 @@ class Golden:
 
 # ---------------------------------------------------------------- reading HDF5 with named errors
 
+# Limits against hostile files, the same as golden/cpp's reader.
+MAX_RANK = 8
+MAX_ELEMENTS = 1 << 24       # per dataset (128 MiB of float64)
+MAX_FILE_ELEMENTS = 1 << 26  # per file
+MAX_NAME_BYTES = 4096
+
+# Files that failed to read, kept open (see _Reader.open).
+_UNREADABLE_FILES = []
+
+
 class _Reader:
-    """Reads one open HDF5 file; every failure is a GoldenFormatError naming the file and the object."""
+    """Reads one HDF5 file, only through these methods, so that every failure is a GoldenFormatError
+    naming the file and the object: a missing or mistyped object, a hostile name or shape, data kept
+    outside the file, and a damaged file that makes h5py raise (named by the object last touched)."""
 
     def __init__(self, path, h5file):
         self.path = path
         self.file = h5file
+        self.at = "/"
+        self.elements_read = 0
+
+    @classmethod
+    @contextmanager
+    def open(cls, path):
+        """The file, read-only. A file that h5py failed to read is never closed: closing one whose
+        metadata is damaged can crash the HDF5 library, so main() exits without closing it."""
+        try:
+            h5file = h5py.File(path, "r")
+        except (OSError, ValueError) as cause:
+            raise GoldenFormatError(path, "/", f"is not a readable HDF5 file: {cause}") from None
+        reader = cls(path, h5file)
+        try:
+            yield reader
+        except GoldenFormatError:
+            h5file.close()
+            raise
+        except (OSError, RuntimeError, ValueError, TypeError, KeyError) as cause:
+            _UNREADABLE_FILES.append(h5file)
+            raise reader.error(reader.at, f"cannot be read (a damaged file?): {cause}") from None
+        h5file.close()
 
     def error(self, obj, problem):
         return GoldenFormatError(self.path, obj if isinstance(obj, str) else obj.name, problem)
 
+    def names(self, group):
+        """A group's member names, sorted: UTF-8 without control characters, each a hard link."""
+        self.at = group.name
+        names = []
+        for raw in group.id:  # undecoded bytes
+            if len(raw) > MAX_NAME_BYTES:
+                raise self.error(group, f"holds a name of {len(raw)} bytes, more than {MAX_NAME_BYTES}")
+            try:
+                name = raw.decode("utf-8")
+            except UnicodeDecodeError:
+                raise self.error(group, f"holds a name that is not UTF-8: {raw!r}") from None
+            if any(ord(c) < 0x20 or ord(c) == 0x7F for c in name):
+                raise self.error(group, f"holds a name with control characters: {name!r}")
+            self._require_hard_link(group, raw)
+            names.append(name)
+        return sorted(names)
+
+    def member(self, parent, name):
+        """The member `name` of a group, or None when there is none."""
+        self.at = _join(parent.name, name)
+        raw = name.encode("utf-8")
+        if not parent.id.links.exists(raw):
+            return None
+        self._require_hard_link(parent, raw)
+        return parent[name]
+
+    def _require_hard_link(self, group, raw):
+        if group.id.links.get_info(raw).type != h5py.h5l.TYPE_HARD:
+            raise self.error(_join(group.name, raw.decode("utf-8", "replace")),
+                             "is a soft or external link (only hard links are followed)")
+
     def group(self, parent, name):
-        member = parent.get(name)
-        where = _join(parent.name, name)
+        member = self.member(parent, name)
         if member is None:
-            raise self.error(where, "missing group")
+            raise self.error(self.at, "missing group")
         if not isinstance(member, h5py.Group):
-            raise self.error(where, "is not a group")
+            raise self.error(self.at, "is not a group")
         return member
 
     def dataset(self, parent, name):
-        member = parent.get(name)
-        where = _join(parent.name, name)
+        member = self.member(parent, name)
         if member is None:
-            raise self.error(where, "missing dataset")
+            raise self.error(self.at, "missing dataset")
         if not isinstance(member, h5py.Dataset):
-            raise self.error(where, "is not a dataset")
+            raise self.error(self.at, "is not a dataset")
         return member
 
+    def attribute_names(self, obj):
+        self.at = obj.name
+        return sorted(obj.attrs)
+
     def attribute(self, obj, name):
+        self.at = obj.name
         if name not in obj.attrs:
             raise self.error(obj, f"missing attribute {name!r}")
-        try:
-            return obj.attrs[name]
-        except (OSError, TypeError) as cause:
-            raise self.error(obj, f"attribute {name!r} cannot be read: {cause}") from None
+        return obj.attrs[name]
 
     def string_attribute(self, obj, name):
-        value = self.attribute(obj, name)
-        text = _as_text(value)
+        text = _as_text(self.attribute(obj, name))
         if text is None:
-            raise self.error(obj, f"attribute {name!r} is not a string")
+            raise self.error(obj, f"attribute {name!r} is not a UTF-8 string")
         return text
 
     def float_attribute(self, obj, name):
@@ -259,12 +325,15 @@ class _Reader:
         return (int(value[0]), int(value[1]))
 
     def string_attributes(self, group):
-        return {name: self.string_attribute(group, name) for name in group.attrs}
+        return {name: self.string_attribute(group, name) for name in self.attribute_names(group)}
 
     def string_dataset(self, dataset):
         if h5py.check_string_dtype(dataset.dtype) is None or dataset.shape != ():
             raise self.error(dataset, "is not a scalar string dataset")
-        return _as_text(dataset[()])
+        text = _as_text(self.read(dataset))
+        if text is None:
+            raise self.error(dataset, "is not a UTF-8 string")
+        return text
 
     def float_dataset(self, dataset, shape=None):
         """A float64 dataset, optionally of a given shape (None in `shape` matches any length)."""
@@ -272,6 +341,27 @@ class _Reader:
             raise self.error(dataset, f"is {dataset.dtype}, not float64")
         if shape is not None and not _shape_matches(dataset.shape, shape):
             raise self.error(dataset, f"has shape {dataset.shape}, expected {_shape_text(shape)}")
+        return self.read(dataset)
+
+    def read(self, dataset):
+        """A dataset's values, unless its shape passes the limits, it keeps its data outside the
+        file or its elements were never written."""
+        self.at = dataset.name
+        shape = dataset.shape
+        if shape is None:
+            raise self.error(dataset, "has a null dataspace")
+        if len(shape) > MAX_RANK:
+            raise self.error(dataset, f"has rank {len(shape)}, more than {MAX_RANK}")
+        elements = math.prod(shape)
+        if elements > MAX_ELEMENTS:
+            raise self.error(dataset, f"has shape {shape}, more than {MAX_ELEMENTS} elements")
+        self.elements_read += elements
+        if self.elements_read > MAX_FILE_ELEMENTS:
+            raise self.error(dataset, f"the file holds more than {MAX_FILE_ELEMENTS} elements in all")
+        if dataset.is_virtual or dataset.external:
+            raise self.error(dataset, "keeps its data outside the file (virtual or external storage)")
+        if elements and dataset.id.get_storage_size() == 0:
+            raise self.error(dataset, "holds no data (its elements were never written)")
         return dataset[()]
 
 
@@ -280,10 +370,19 @@ def _join(parent, name):
 
 
 def _as_text(value):
+    """A str, or UTF-8 bytes decoded; None for anything else (h5py passes bytes that are not UTF-8
+    into a str as surrogates)."""
     if isinstance(value, str):
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError:
+            return None
         return value
     if isinstance(value, (bytes, np.bytes_)):
-        return value.decode("utf-8")
+        try:
+            return value.decode("utf-8")
+        except UnicodeDecodeError:
+            return None
     return None
 
 
@@ -293,13 +392,6 @@ def _shape_matches(actual, wanted):
 
 def _shape_text(shape):
     return "[" + ", ".join("N" if n is None else str(n) for n in shape) + "]"
-
-
-def _open(path):
-    try:
-        return h5py.File(path, "r")
-    except OSError as cause:
-        raise GoldenFormatError(path, "/", f"cannot be opened as HDF5: {cause}") from None
 
 
 # ---------------------------------------------------------------- golden files
@@ -333,9 +425,8 @@ def _merge(merged, new, path, group):
 def read_golden_file(path):
     """One golden file: its GoldenFile description and its cases."""
     path = Path(path)
-    with _open(path) as h5file:
-        reader = _Reader(path, h5file)
-        root = h5file["/"]
+    with _Reader.open(path) as reader:
+        root = reader.file["/"]
         schema = reader.string_attribute(root, "schema")
         if schema != GOLDEN_SCHEMA:
             raise reader.error(root, f"schema is {schema!r}, not {GOLDEN_SCHEMA!r}")
@@ -347,9 +438,10 @@ def read_golden_file(path):
             raise reader.error(root, f"family {family!r} is not one of {', '.join(KIND_OF_FAMILY)}")
         flags = reader.string_attributes(reader.group(root, "flags"))
         case_groups = reader.group(root, "cases")
-        if len(case_groups) == 0:
+        case_ids = reader.names(case_groups)
+        if not case_ids:
             raise reader.error(case_groups, "holds no case")
-        cases = [_read_case(reader, group, family, flags) for _, group in sorted(case_groups.items())]
+        cases = [_read_case(reader, reader.member(case_groups, case_id), family, flags) for case_id in case_ids]
         golden_file = GoldenFile(
             path=path, family=family, schema_version=version,
             header=reader.string_attribute(root, "header"),
@@ -370,20 +462,22 @@ def _read_case(reader, group, family, known_flags):
         if flag not in known_flags:
             raise reader.error(group, f"flag {flag!r} is not listed in /flags")
     expected = reader.group(group, "expected")
-    if len(expected) == 0:
+    quantities = reader.names(expected)
+    if not quantities:
         raise reader.error(expected, "holds no expected quantity")
     return Case(
         id=group.name.rsplit("/", 1)[-1], family=family, kind=kind,
         comment=reader.string_attribute(group, "comment"), flags=flags, file=reader.path,
         inputs=_read_inputs(reader, reader.group(group, "input")),
-        expected={name: _read_expected(reader, reader.group(expected, name)) for name in sorted(expected)})
+        expected={name: _read_expected(reader, reader.group(expected, name)) for name in quantities})
 
 
 def _read_inputs(reader, group):
     parameters = reader.group(group, "parameters")
     return Inputs(
         scene=reader.string_dataset(reader.dataset(group, "scene")),
-        parameters={name: _read_parameter(reader, reader.dataset(parameters, name)) for name in sorted(parameters)},
+        parameters={name: _read_parameter(reader, reader.dataset(parameters, name))
+                    for name in reader.names(parameters)},
         particles=_read_particles(reader, reader.group(reader.group(group, "particles"), "all")))
 
 
@@ -413,7 +507,7 @@ def _read_particles(reader, group):
     ids = reader.dataset(group, "id")
     if ids.dtype.kind not in "iu" or ids.ndim != 1:
         raise reader.error(ids, "is not an int64[N] dataset")
-    id_values = ids[()]
+    id_values = reader.read(ids)
     if not np.array_equal(id_values, np.arange(len(id_values))):
         raise reader.error(ids, "is not 0 ... N-1")
     count = len(id_values)
@@ -441,7 +535,7 @@ def _read_expected(reader, group):
     value = np.asarray(reader.float_dataset(value_dataset))
     if not np.all(np.isfinite(value)):
         raise reader.error(value_dataset, "has a NaN or infinite element")
-    attributes = {name: _read_any_attribute(reader, group, name) for name in group.attrs}
+    attributes = {name: _read_any_attribute(reader, group, name) for name in reader.attribute_names(group)}
     for name in EXPECTED_STRING_ATTRIBUTES:
         attributes[name] = reader.string_attribute(group, name)
     for name in ("tolerance_abs", "tolerance_rel"):
@@ -453,7 +547,8 @@ def _read_expected(reader, group):
     _check_choice(reader, group, "horizon", attributes["horizon"], HORIZONS)
     if attributes["comparison"] == "rows-unordered" and value.ndim == 0:
         raise reader.error(group, "compares rows-unordered but its value is a scalar")
-    expansion = _read_expansion(reader, group, value) if "value_expansion" in group else None
+    has_expansion = reader.member(group, "value_expansion") is not None
+    expansion = _read_expansion(reader, group, value) if has_expansion else None
     named = {name: attributes[name] for name in EXPECTED_STRING_ATTRIBUTES + ("tolerance_abs", "tolerance_rel")}
     return Expected(name=group.name.rsplit("/", 1)[-1], value=value, expansion=expansion,
                     attributes=attributes, **named)
@@ -507,9 +602,8 @@ def write_candidate(path, code, scheme, values):
 
 def read_candidate(path):
     """Read a candidate file; integer datasets are accepted and read as float64."""
-    with _open(path) as h5file:
-        reader = _Reader(path, h5file)
-        root = h5file["/"]
+    with _Reader.open(path) as reader:
+        root = reader.file["/"]
         file_format = reader.string_attribute(root, "format")
         if file_format != CANDIDATE_FORMAT:
             raise reader.error(root, f"format is {file_format!r}, not {CANDIDATE_FORMAT!r}")
@@ -517,11 +611,11 @@ def read_candidate(path):
         if version[0] != SUPPORTED_MAJOR_VERSION:
             raise reader.error(root, f"format_version {version[0]}.{version[1]} is not {SUPPORTED_MAJOR_VERSION}.x")
         values = {}
-        for case_id, group in sorted(reader.group(root, "cases").items()):
-            if not isinstance(group, h5py.Group):
-                raise reader.error(group, "is not a group")
+        cases = reader.group(root, "cases")
+        for case_id in reader.names(cases):
+            group = reader.group(cases, case_id)
             values[case_id] = {name: _read_candidate_value(reader, reader.dataset(group, name))
-                               for name in sorted(group)}
+                               for name in reader.names(group)}
         return Candidate(str(path), reader.string_attribute(root, "code"),
                          reader.string_attribute(root, "scheme"), values)
 
@@ -529,7 +623,7 @@ def read_candidate(path):
 def _read_candidate_value(reader, dataset):
     if dataset.dtype.kind not in "fiu":
         raise reader.error(dataset, f"is {dataset.dtype}, not a real number dataset")
-    return np.asarray(dataset[()], dtype=np.float64)
+    return np.asarray(reader.read(dataset), dtype=np.float64)
 
 
 # ---------------------------------------------------------------- judging
@@ -758,11 +852,16 @@ def main(argv=None):
             return 0
         report = check(arguments.candidate, arguments.golden)
     except GoldenFormatError as error:
-        print(f"veridem_golden.py: malformed file: {error}", file=sys.stderr)
+        print(f"veridem_golden.py: error: {error}", file=sys.stderr)
         return 2
     print(json.dumps(report.as_json(), indent=1) if arguments.json else report.format_table())
     return report.exit_status
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    status = main()
+    if _UNREADABLE_FILES:  # exit without closing them (see _Reader.open)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(status)
+    sys.exit(status)

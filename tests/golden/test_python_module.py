@@ -8,6 +8,7 @@ module's JSON and exit status must equal `veridem check`'s on the same files.
 Run by ctest as: /usr/bin/python3 test_python_module.py [VERIDEM_BINARY]
 """
 import json
+import random
 import subprocess
 import sys
 import tempfile
@@ -130,9 +131,12 @@ class GoldenFixture(unittest.TestCase):
         self.directory = Path(self.temporary.name)
         self.golden_dir = self.directory / "golden"
         self.golden_dir.mkdir()
+        self.write_standard_golden()
+        self.golden = vg.load(self.golden_dir)
+
+    def write_standard_golden(self):
         for family, cases in standard_cases().items():
             write_golden(self.golden_dir / f"{family}.h5", family, cases)
-        self.golden = vg.load(self.golden_dir)
 
     def tearDown(self):
         self.temporary.cleanup()
@@ -456,6 +460,41 @@ class Malformed(GoldenFixture):
             vg.load(self.golden_dir)
         self.assertEqual(caught.exception.object, "/cases/collision-a")
 
+    def replace_value(self, **create):
+        def edit(f):
+            del f["cases/collision-b/expected/e/value"]
+            f["cases/collision-b/expected/e"].create_dataset("value", **create)
+        return edit
+
+    def test_hostile_shapes_and_storage(self):
+        value = "/cases/collision-b/expected/e/value"
+        raw = self.directory / "outside.raw"
+        raw.write_bytes(np.float64(-2.0).tobytes())
+        for create, problem in [
+                (dict(data=h5py.Empty("f8")), "null dataspace"),
+                (dict(data=np.zeros((1,) * 9)), "rank 9"),
+                (dict(shape=(2 ** 40,), chunks=(4096,), dtype="f8"), "elements"),
+                (dict(shape=(1000,), chunks=(100,), dtype="f8"), "never written"),
+                (dict(shape=(1,), dtype="f8", external=[(str(raw), 0, 8)]), "outside the file")]:
+            with self.subTest(problem):
+                self.write_standard_golden()
+                self.assert_malformed(self.replace_value(**create), value, problem)
+
+    def test_hostile_names_and_links(self):
+        for edit, obj, problem in [
+                (lambda f: f["cases"].create_group(b"bad\xff"), "/cases", "UTF-8"),
+                (lambda f: f["cases"].create_group("bad\nid"), "/cases", "control characters"),
+                (lambda f: f["cases"].__setitem__("loop", h5py.SoftLink("/cases/loop")), "/cases/loop", "link"),
+                (lambda f: f["cases"].__setitem__("far", h5py.ExternalLink("/etc/passwd", "/")), "/cases/far", "link"),
+                (lambda f: f["cases/collision-a/input"].__setitem__("scene", np.bytes_(b"\xc3\x28")),
+                 "/cases/collision-a/input/scene", "UTF-8")]:
+            with self.subTest(problem):
+                self.write_standard_golden()
+                if obj.endswith("scene"):
+                    with h5py.File(self.golden_dir / "collisions.h5", "a") as f:
+                        del f[obj]
+                self.assert_malformed(edit, obj, problem)
+
     def test_candidate_of_another_format(self):
         path = self.candidate({"collision-a": {"e": 0.8}})
         with h5py.File(path, "a") as f:
@@ -526,6 +565,22 @@ class CommandLine(GoldenFixture):
         result = self.run_module("check", self.directory / "absent.h5", "--golden", self.golden_dir)
         self.assertEqual(result.returncode, 2)
         self.assertNotIn("Traceback", result.stderr)
+
+    def test_damaged_bytes_never_crash(self):
+        """Random bytes overwritten in either file: exit 0, 1 or 2, never a signal or a traceback."""
+        rng = random.Random(20261216)
+        candidate = self.candidate(self.all_values())
+        pristine = {path: path.read_bytes() for path in (candidate, self.golden_dir / "collisions.h5")}
+        for trial in range(24):
+            path = list(pristine)[trial % 2]
+            data = bytearray(pristine[path])
+            for _ in range(rng.choice([1, 4, 32])):
+                data[rng.randrange(len(data))] = rng.randrange(256)
+            path.write_bytes(bytes(data))
+            result = self.run_module("check", candidate, "--golden", self.golden_dir)
+            self.assertIn(result.returncode, (0, 1, 2), f"trial {trial}: {result.stderr}")
+            self.assertNotIn("Traceback", result.stderr, f"trial {trial}")
+            path.write_bytes(pristine[path])
 
     def test_list_shows_cases_flags_and_comments(self):
         result = self.run_module("list", "--golden", self.golden_dir)
