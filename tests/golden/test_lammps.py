@@ -185,7 +185,7 @@ def failures(report):
 class AgainstTheGoldenSet(Folder):
     def test_lammps_passes_the_shared_conventions_and_fails_exactly_the_documented_cases(self):
         golden = veridem_golden.load(GOLDEN)
-        families = [f.family for f in golden.files if f.family in ("collisions", "energy", "packings")]
+        families = [f.family for f in golden.files if f.family in ("collisions", "energy", "packings", "lattices")]
         report = self.candidate("lammps", *[a for f in families for a in ("--family", f)])
         self.assertEqual(report["unknown"], [])
         compared = {row["case"] for row in report["rows"]}
