@@ -157,7 +157,10 @@ std::vector<std::string> differences(const h5::InputFile& file, const Case& c) {
   };
   for (const Expected& q : c.expected) {
     const std::string g = at + "/expected/" + q.name;
-    compare(q.name, q.value, g + "/value", q.precision == "bin50");
+    std::vector<bin50> nearest;  // what `value` holds: the nearest doubles
+    for (const bin50& v : q.value) nearest.push_back(bin50(double(v)));
+    compare(q.name, nearest, g + "/value", false);
+    if (q.precision == "bin50") compare(q.name + " (exact)", q.value, g + "/value", true);
     for (const char* t : {"tolerance_abs", "tolerance_rel"}) {
       const double fresh = std::string(t) == "tolerance_abs" ? q.tolerance_abs : q.tolerance_rel;
       if (file.exists(g) && (!file.has_attribute(g, t) || file.read_float64_attribute(g, t) != fresh))

@@ -1,0 +1,112 @@
+"""The golden generator and veridem judged by its own golden set.
+
+Run by ctest as: /usr/bin/python3 test_generator.py VERIDEM_BINARY REPOSITORY_ROOT
+
+- `veridem golden generate` refuses to change an existing value without --force and writes nothing then;
+  with --force it restores the value; `veridem golden verify` names a tampered case and a broken checksum.
+- veridem's own scene runner, started from each packings and energy case's input/scene (docs/golden-format.md),
+  produces a candidate that `veridem check` passes: the derived double round-off tolerances hold for the
+  simulator's cell-list sums (packings) and the scene runner reproduces the generator's runs (energy).
+"""
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+VERIDEM, ROOT = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(ROOT, "golden", "python"))
+import veridem_golden  # noqa: E402
+
+CASE = "collision-0.5+0.5mm-gamma1-gammab0.1-overlap-dt50"
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+class Generator(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+        self.golden = os.path.join(self.dir, "golden")
+        shutil.copytree(os.path.join(ROOT, "golden"), self.golden, ignore=shutil.ignore_patterns("cpp", "python"))
+        self.file = os.path.join(self.golden, "v1", "collisions.h5")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def veridem(self, *args):
+        return subprocess.run([VERIDEM, "golden", *args, "--dir", self.golden], capture_output=True, text=True)
+
+    def tamper(self):
+        with h5py.File(self.file, "r+") as f:
+            f[f"cases/{CASE}/expected/e/value"][()] = 0.9
+
+    def test_refuses_to_change_a_value_and_writes_nothing(self):
+        self.tamper()
+        before = sha256(self.file)
+        r = self.veridem("generate", "--only", CASE)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn(f"REFUSED {CASE}: e:", r.stdout)
+        self.assertEqual(sha256(self.file), before)
+        r = self.veridem("generate", "--only", CASE, "--force")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        r = self.veridem("verify", "--family", "collisions")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+
+    def test_verify_names_a_tampered_case_and_a_broken_checksum(self):
+        self.tamper()
+        r = self.veridem("verify", "--family", "collisions")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn(f"FAIL {CASE}: e: 1 of 1 values changed", r.stdout)
+        self.assertIn("v1/collisions.h5: sha256 differs from MANIFEST", r.stdout)
+
+    def test_unknown_case_is_a_usage_error(self):
+        r = self.veridem("verify", "--only", "no-such-case")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no golden case no-such-case", r.stderr)
+
+
+SERIES = ["stress", "pressure", "stress_dev", "fabric", "fabric_v", "fabric_dev", "coordination",
+          "coordination_nonrattler", "rattler_fraction", "volume_fraction", "elastic_energy", "contacts"]
+
+
+class VeridemAgainstItsGoldenSet(unittest.TestCase):
+    def run_case(self, case, directory):
+        scene = os.path.join(directory, case.id + ".toml")
+        with open(scene, "w") as f:
+            f.write(case.inputs.scene)
+        out = os.path.join(directory, case.id + ".h5")
+        subprocess.run([VERIDEM, "run", scene, "-o", out, "-q"], cwd=ROOT, check=True, capture_output=True)
+        with h5py.File(out) as f:
+            stage = sorted(f["stages"])[0]
+            return {name: f[f"stages/{stage}/series/{name}"][()] for name in f[f"stages/{stage}/series"]}
+
+    def test_the_scene_runner_passes_packings_and_energy(self):
+        golden = veridem_golden.load(os.path.join(ROOT, "golden", "v1"))
+        values = {}
+        with tempfile.TemporaryDirectory() as directory:
+            for case in golden:
+                series = None
+                if case.kind == "packing":
+                    series = self.run_case(case, directory)
+                    values[case.id] = {name: series[name][0] for name in SERIES}
+                elif case.kind == "energy":
+                    series = self.run_case(case, directory)
+                    values[case.id] = {name: series[name] for name in ("kinetic_energy", "elastic_energy")}
+            candidate = os.path.join(directory, "veridem.h5")
+            veridem_golden.write_candidate(candidate, "veridem scene runner", "velocity-verlet-halfstep", values)
+            r = subprocess.run([VERIDEM, "check", candidate, "--golden", os.path.join(ROOT, "golden", "v1")],
+                               capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr)
+        self.assertIn(" 0 failed", r.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
