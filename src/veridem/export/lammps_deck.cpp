@@ -6,6 +6,7 @@
 #include "veridem/protocol/starting_point.hpp"
 #include "veridem/version.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,12 +15,22 @@
 namespace veridem {
 namespace {
 
-// Shortest text that reads back as the same double: every value in the deck
+// 17 significant digits read back as the same double: every value in the deck
 // (LAMMPS parses numbers with strtod).
 std::string exact(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.17g", x);
   return text;
+}
+
+// A JSON string literal.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
 }
 
 // One stage as LAMMPS runs it: a fixed or deforming box for a number of steps.
@@ -174,8 +185,8 @@ std::string input_deck(const Scene& scene, const System<double>& s, double dt, c
 std::string json_file(const Scene& scene, const System<double>& s, double dt, double k_star,
                       const std::vector<LammpsStage>& stages) {
   std::ostringstream j;
-  j << "{\n  \"format\": \"veridem-lammps-export\",\n  \"scene\": \"" << scene.path << "\",\n"
-    << "  \"generator\": \"" << version_string() << "\",\n"
+  j << "{\n  \"format\": \"veridem-lammps-export\",\n  \"scene\": " << quoted(scene.path) << ",\n"
+    << "  \"generator\": " << quoted(version_string()) << ",\n"
     << "  \"particles\": " << s.particles.size() << ",\n  \"dt\": " << exact(dt) << ",\n"
     << "  \"k\": " << exact(parameter(scene, "linear_spring", "k")) << ",\n"
     << "  \"gamma\": " << exact(parameter(scene, "normal_dashpot", "gamma")) << ",\n"
