@@ -230,7 +230,7 @@ class _Reader:
     @contextmanager
     def open(cls, path):
         """The file, read-only. A file that h5py failed to read is never closed: closing one whose
-        metadata is damaged can crash the HDF5 library, so main() exits without closing it."""
+        metadata is damaged can crash the HDF5 library (the command line exits without closing it)."""
         try:
             h5file = h5py.File(path, "r")
         except (OSError, ValueError) as cause:
@@ -858,10 +858,22 @@ def main(argv=None):
     return report.exit_status
 
 
-if __name__ == "__main__":
-    status = main()
-    if _UNREADABLE_FILES:  # exit without closing them (see _Reader.open)
+def main_isolated(argv=None):
+    """main() in a child process: damaged bytes can crash the HDF5 library itself (in reading or in
+    closing a file it failed to read), and such a crash is a malformed file, exit status 2."""
+    child = os.fork()
+    if child == 0:
+        status = main(argv)
         sys.stdout.flush()
         sys.stderr.flush()
-        os._exit(status)
-    sys.exit(status)
+        os._exit(status)  # without closing files h5py failed to read (see _Reader.open)
+    _, wait_status = os.waitpid(child, 0)
+    if os.WIFSIGNALED(wait_status):
+        print(f"veridem_golden.py: error: the HDF5 library crashed (signal {os.WTERMSIG(wait_status)}) "
+              "reading the files: one of them is damaged", file=sys.stderr)
+        return 2
+    return os.WEXITSTATUS(wait_status)
+
+
+if __name__ == "__main__":
+    sys.exit(main_isolated())

@@ -22,7 +22,7 @@ import numpy as np
 REPOSITORY = Path(__file__).resolve().parents[2]
 MODULE = REPOSITORY / "golden" / "python" / "veridem_golden.py"
 REAL_GOLDEN = REPOSITORY / "golden" / "v1"
-VERIDEM = sys.argv[1] if len(sys.argv) > 1 else None
+VERIDEM = sys.argv[1] if __name__ == "__main__" and len(sys.argv) > 1 else None
 sys.path.insert(0, str(MODULE.parent))
 import veridem_golden as vg  # noqa: E402
 
@@ -567,14 +567,16 @@ class CommandLine(GoldenFixture):
         self.assertNotIn("Traceback", result.stderr)
 
     def test_damaged_bytes_never_crash(self):
-        """Random bytes overwritten in either file: exit 0, 1 or 2, never a signal or a traceback."""
-        rng = random.Random(20261216)
+        """Random bytes overwritten in any file: exit 0, 1 or 2, never a signal or a traceback. With
+        this seed, trial 31 makes the HDF5 library itself crash (a damaged string attribute)."""
+        rng = random.Random(7)
         candidate = self.candidate(self.all_values())
-        pristine = {path: path.read_bytes() for path in (candidate, self.golden_dir / "collisions.h5")}
-        for trial in range(24):
-            path = list(pristine)[trial % 2]
+        files = [candidate, self.golden_dir / "collisions.h5", self.golden_dir / "packings.h5"]
+        pristine = {path: path.read_bytes() for path in files}
+        for trial in range(32):
+            path = files[trial % 3]
             data = bytearray(pristine[path])
-            for _ in range(rng.choice([1, 4, 32])):
+            for _ in range(rng.choice([1, 2, 4, 8, 32])):
                 data[rng.randrange(len(data))] = rng.randrange(256)
             path.write_bytes(bytes(data))
             result = self.run_module("check", candidate, "--golden", self.golden_dir)
