@@ -73,7 +73,8 @@ class Folder(unittest.TestCase):
                              capture_output=True, text=True)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
         self.assertNotIn("FAILED TO RUN", run.stderr)
-        check = subprocess.run([VERIDEM, "check", str(path), "--json"], capture_output=True, text=True)
+        check = subprocess.run([VERIDEM, "check", str(path), "--golden", str(GOLDEN), "--json"],
+                               capture_output=True, text=True)
         self.assertIn(check.returncode, (0, 1), check.stderr)
         return json.loads(check.stdout)
 
