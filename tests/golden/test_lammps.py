@@ -4,7 +4,8 @@
     test_lammps.py VERIDEM [unittest options]
 
 * `veridem export lammps` refuses the stages LAMMPS has no equivalent for,
-  naming the stage, and leaves no deck behind;
+  naming the stage, and leaves no deck behind; a deck has veridem's step
+  counts and strain rates;
 * the same deck under `mpirun -np 2` gives the serial results to round-off;
 * scripts/lammps-candidate + `veridem check`: LAMMPS passes every case whose
   conventions it shares and fails exactly the documented ones (energy cases
@@ -22,6 +23,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
+import h5py
 import numpy as np
 
 REPOSITORY = Path(__file__).resolve().parents[2]
@@ -98,7 +100,7 @@ duration = 1e-6
 """
 
 
-class ExportRefuses(Folder):
+class Export(Folder):
     def test_a_relax_stage_is_refused_by_name_and_leaves_no_deck(self):
         run = self.export(GAS + '[[stages]]\ntype = "relax"\nmax_duration = 1e-3\n')
         self.assertEqual(run.returncode, 1)
@@ -121,6 +123,28 @@ class ExportRefuses(Folder):
             self.assertTrue((self.folder / "deck" / name).is_file(), name)
         info = json.loads((self.folder / "deck" / "export.json").read_text())
         self.assertEqual([s["name"] for s in info["stages"]], ["1_randomise"])
+
+
+    def test_the_deck_has_veridems_step_counts_and_strain_rates(self):
+        # a compress stage after a gas and a shear: its steps depend on the volume fraction the
+        # earlier stages leave, which the export replays (protocol/stage_schedule.hpp)
+        scene = GAS + ('[[stages]]\ntype = "compress"\nvolume_fraction = 0.2\nstrain_rate = 3000\n'
+                       '[[stages]]\ntype = "shear"\nstrain_rate = 700\ndeviatoric_strain = 0.01\n'
+                       '[[stages]]\ntype = "compress"\nvolume_fraction = 0.15\nstrain_rate = 2000\n')
+        self.assertEqual(self.export(scene).returncode, 0)
+        info = json.loads((self.folder / "deck" / "export.json").read_text())
+        run = subprocess.run([VERIDEM, "run", "-q", str(self.folder / "scene.toml"), "-o", str(self.folder / "run.h5")],
+                             capture_output=True, text=True)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        with h5py.File(self.folder / "run.h5", "r") as f:
+            names = sorted(f["stages"], key=lambda n: int(n.split("_")[0]))
+            self.assertEqual([s["name"] for s in info["stages"]], names)
+            for stage in info["stages"]:
+                group = f["stages"][stage["name"]]
+                self.assertEqual(stage["steps"], int(group.attrs["steps"][0]), stage["name"])
+                strain = group["series"]["strain"][()]
+                gained = np.array(stage["strain_rate"]) * stage["steps"] * info["dt"]
+                np.testing.assert_allclose(strain[-1] - strain[0], gained, rtol=1e-9, atol=1e-15)
 
 
 @unittest.skipUnless(LMP and MPIRUN, "lmp or mpirun not installed")
