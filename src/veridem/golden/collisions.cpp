@@ -191,14 +191,6 @@ template <class T> std::vector<bin50> flatten_rows(const Trajectory<T>& t, int f
   return v;
 }
 
-// The largest |double - float128| over the trajectory's elements.
-double largest_difference(const std::vector<bin50>& a, const std::vector<bin50>& b) {
-  double worst = 0;
-  using std::abs;
-  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, double(abs(a[i] - b[i])));
-  return worst;
-}
-
 template <class M> Case make_case(const Spec& spec) {
   const bool force_end = spec.end == "force";
   const double k = std::stod(k_text), gamma = std::stod(spec.gamma), gamma_b = std::stod(spec.gamma_b);

@@ -105,13 +105,6 @@ template <class M, class T> Series run(const Spec& spec, const System<double>& s
   return s;
 }
 
-double largest_difference(const std::vector<bin50>& a, const std::vector<bin50>& b) {
-  double worst = 0;
-  using std::abs;
-  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, double(abs(a[i] - b[i])));
-  return worst;
-}
-
 template <class M> Case make_case(const Spec& spec) {
   const System<double>& start = start_state();
   const Series d = run<M, double>(spec, start), q = run<M, float128>(spec, start);

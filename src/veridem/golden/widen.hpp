@@ -5,6 +5,9 @@
 
 #include "veridem/space/particles.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace veridem::golden {
 
 template <class T> System<T> widen(const System<double>& s) {
@@ -20,6 +23,15 @@ template <class T> System<T> widen(const System<double>& s) {
   w.box.strain_rate = convert<T>(s.box.strain_rate);
   w.time = T(s.time);
   return w;
+}
+
+// The largest |a_i - b_i|: a double run's round-off, when b is the same run
+// in a wider precision.
+inline double largest_difference(const std::vector<bin50>& a, const std::vector<bin50>& b) {
+  double worst = 0;
+  using std::abs;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, double(abs(a[i] - b[i])));
+  return worst;
 }
 
 }  // namespace veridem::golden
