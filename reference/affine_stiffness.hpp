@@ -1,5 +1,5 @@
 // Affine incremental stiffness of a pre-stressed network of normal springs,
-// physics-facts §3 — a naive, exact functional of a contact list. SI units.
+// docs/model.md "Moduli" — a naive, exact functional of a contact list. SI units.
 //
 // Conventions. Stress AND strain are compression positive: a strain increment
 // eps (symmetric) maps every branch vector to l' = (I - eps) l, and

@@ -1,5 +1,5 @@
 // Closed forms for the head-on linear spring-dashpot collision (SI units),
-// physics-facts §2. Independent of the general solver in two_body_collision.hpp
+// docs/model.md "Binary collision". Independent of the general solver in two_body_collision.hpp
 // (which must not use them); the tests compare the two.
 //
 // Without background damping the overlap obeys

@@ -1,6 +1,6 @@
 // Data types of the head-on two-sphere collision reference (SI units).
 //
-// Model, 1D along the line of centres (physics-facts §2):
+// Model, 1D along the line of centres (docs/model.md, "Contacts" and "Binary collision"):
 //   particle 1 at x1 (radius r1, mass m1), particle 2 at x2 > x1 (r2, m2);
 //   overlap          delta = r1 + r2 - (x2 - x1)                       [m]
 //   overlap rate     delta' = v1 - v2                                   [m/s]

@@ -1,6 +1,6 @@
 // Isotropic pressure and fabric forms of Goncu, Duran & Luding 2010
 // (C. R. Mecanique 338:570), with every constant a parameter: the fitted values
-// of that paper were not available (physics-facts §4), so the constants are
+// of that paper were not available (we found no source for them), so the constants are
 // fitted to our own data with the routines below.
 //
 //   p     = 2<r> P / k                     dimensionless pressure

@@ -1,5 +1,5 @@
 // Exact elastic constants of pre-compressed cubic lattices of equal spheres
-// with linear normal springs, physics-facts §3. SI units, stress and strain
+// with linear normal springs (docs/model.md, "Moduli"). SI units, stress and strain
 // compression positive (conventions of affine_stiffness.hpp).
 //
 // Spheres of radius R, spring k [N/m], overlap delta0 per contact:

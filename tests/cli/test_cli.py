@@ -58,7 +58,7 @@ class Collide(unittest.TestCase):
         out = json.loads(veridem("collide", "--r1", "0.5e-3", "--r2", "0.5e-3", "--json").stdout)
         self.assertEqual(f"{out['e']:.3f}", "0.804")
         self.assertEqual(f"{out['t_c'] * 1e6:.4f}", "0.2279")
-        self.assertEqual(f"{out['e_exact']:.6f}", "0.804447")  # physics-facts table
+        self.assertEqual(f"{out['e_exact']:.6f}", "0.804447")  # docs/model.md, "Binary collision"
         self.assertEqual(f"{out['t_c_exact'] * 1e6:.6f}", "0.227871")
 
     def test_force_end_of_the_paper_pair(self):
@@ -178,7 +178,7 @@ class Run(unittest.TestCase):
 
 
 class Moduli(unittest.TestCase):
-    """veridem moduli on lattices: the closed forms of physics-facts section 3."""
+    """veridem moduli on lattices: the closed forms of reference/lattice_elastic_constants.hpp."""
 
     @staticmethod
     def fcc_exact(relative_overlap):

@@ -16,7 +16,7 @@
 //     is verified, not assumed.  (A simple cubic lattice is no good here: it
 //     has no shear rigidity, and the compressed springs' negative transverse
 //     stiffness -k delta/|l| makes it buckle.  FCC is stable: C44 > 0 for
-//     small overlaps, physics-facts section 3.)
+//     small overlaps, reference/lattice_elastic_constants.hpp.)
 //   * With larger jitter and speed (colliding_fcc_recipes) contacts open and
 //     close: a dense granular packing with collisions.
 // Time scale: on each particle at most Z = 12 contacts act, each with a

@@ -1,5 +1,5 @@
-// Closed forms of physics-facts §2 (collision_closed_form.hpp) against the
-// table of physics-facts §1 and against their own limits.
+// Closed forms of docs/model.md "Binary collision" (collision_closed_form.hpp) against the
+// audited values of that section and against their own limits.
 #include "reference/collision_closed_form.hpp"
 
 #include "test_support.hpp"
@@ -18,7 +18,7 @@ Real pair_reduced_mass(const char* radius) {
   return m / 2;
 }
 
-// physics-facts §1: equal pairs, k = 1e8, gamma = 1, rho = 2000, no gamma_b.
+// docs/model.md "Binary collision": equal pairs, k = 1e8, gamma = 1, rho = 2000, no gamma_b.
 // The table has six significant digits; tolerance is half a unit of the last digit.
 TEST(CollisionClosedForm, ReproducesTableOfPhysicsFacts) {
   struct Row {

@@ -41,7 +41,7 @@ Real kinetic_energy(const CollisionSetup& s, const TwoBodyState& st) {
   return (s.m1 * st.v1 * st.v1 + s.m2 * st.v2 * st.v2) / 2;
 }
 
-// physics-facts §1: equal pairs, k = 1e8, gamma = 1, rho = 2000, no gamma_b, by
+// docs/model.md "Binary collision": equal pairs, k = 1e8, gamma = 1, rho = 2000, no gamma_b, by
 // the general solver (the table has six significant digits: half a unit of the last).
 TEST(TwoBodyCollision, ReproducesTableOfPhysicsFacts) {
   struct Row {

@@ -1,4 +1,4 @@
-// When a contact ends (physics-facts §2; docs/model.md "Contact end").
+// When a contact ends (docs/model.md "Contact end").
 //
 //   EndAtZeroOverlap  (default, the paper's model): a pair interacts while
 //                     delta > 0; near the end the dashpot can make the force
