@@ -69,6 +69,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"unknown stage", replaced("type = \"randomise\"", "type = \"randomize\""), "s.toml:15:8: unknown stage type 'randomize'; did you mean 'randomise'?"},
         BadScene{"missing stage key", replaced("speed = 1\n", ""), "s.toml:14:1: missing key 'speed' in a 'randomise' stage"},
         BadScene{"syntax error", replaced("seed = 3", "seed = = 3"), "s.toml:1:"},
+        BadScene{"no [particles] (was a crash)", replaced("[particles]\ncount = 20\ndensity = 2000\nradius = { distribution = \"uniform\", mean = 1e-3, width_ratio = 3 }\n", ""),
+                 "missing section [particles]"},
+        BadScene{"no [box] (was a crash)", replaced("[box]\nvolume_fraction = 0.1\n", ""), "missing section [box]"},
+        BadScene{"no [effects] (was a crash)", replaced("[effects]\nlinear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\n", ""),
+                 "missing section [effects]"},
         BadScene{"non-decimal number", replaced("k = 1e8", "k = 0x5f5e100"), "s.toml:10:23: 'k': write the number in plain decimal notation"}));
 
 TEST(Scene, KeepsTheExactDecimalText) {

@@ -417,10 +417,13 @@ Scene parse_scene(const std::string& text, const std::string& path) {
       if (const toml::node* n = root.get(key))
         r.fail(*n, std::string("[") + key + "] cannot be given with [start]: the particles and box come from the state file");
   } else {
-    read_particles(r, section("particles"), r.place(*root.get("particles")), scene);
-    read_box(r, section("box"), r.place(*root.get("box")), scene);
+    const toml::table& particles = section("particles");  // before place(): a missing section is an error, not a null
+    read_particles(r, particles, r.place(*root.get("particles")), scene);
+    const toml::table& box = section("box");
+    read_box(r, box, r.place(*root.get("box")), scene);
   }
-  read_effects(r, section("effects"), r.place(*root.get("effects")), scene);
+  const toml::table& effects = section("effects");
+  read_effects(r, effects, r.place(*root.get("effects")), scene);
   if (scene.start && !scene.start->golden.empty() && !root.get("time_step"))
     r.fail(top, "missing section [time_step]: a scene starting from a golden case needs it (the case has no dt)");
   if (!scene.start || root.get("time_step"))
