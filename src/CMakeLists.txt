@@ -37,6 +37,8 @@ add_library(veridem_golden_generator STATIC
   veridem/golden/packings.cpp
   veridem/golden/lattices.cpp
   veridem/golden/energy.cpp
+  veridem/golden/moduli.cpp
+  veridem/golden/protocol.cpp
   veridem/golden/prepared_state.cpp
   veridem/golden/scene_text.cpp
   veridem/golden/golden_file.cpp

@@ -4,9 +4,10 @@ Run by ctest as: /usr/bin/python3 test_generator.py VERIDEM_BINARY REPOSITORY_RO
 
 - `veridem golden generate` refuses to change an existing value without --force and writes nothing then;
   with --force it restores the value; `veridem golden verify` names a tampered case and a broken checksum.
-- veridem's own scene runner, started from each packings and energy case's input/scene (docs/golden-format.md),
-  produces a candidate that `veridem check` passes: the derived double round-off tolerances hold for the
-  simulator's cell-list sums (packings) and the scene runner reproduces the generator's runs (energy).
+- veridem's own scene runner, started from each packings, energy and short-horizon protocol case's input/scene
+  (docs/golden-format.md), produces a candidate that `veridem check` passes: the derived double round-off
+  tolerances hold for the simulator's cell-list sums (packings) and the scene runner reproduces the
+  generator's runs (energy, protocol).
 """
 import hashlib
 import os
@@ -75,6 +76,7 @@ class Generator(unittest.TestCase):
 
 SERIES = ["stress", "pressure", "stress_dev", "fabric", "fabric_v", "fabric_dev", "coordination",
           "coordination_nonrattler", "rattler_fraction", "volume_fraction", "elastic_energy", "contacts"]
+PROTOCOL_SERIES = ["pressure", "stress_dev", "fabric_v", "fabric_dev", "coordination_nonrattler"]
 
 
 class VeridemAgainstItsGoldenSet(unittest.TestCase):
@@ -88,7 +90,7 @@ class VeridemAgainstItsGoldenSet(unittest.TestCase):
             stage = sorted(f["stages"])[0]
             return {name: f[f"stages/{stage}/series/{name}"][()] for name in f[f"stages/{stage}/series"]}
 
-    def test_the_scene_runner_passes_packings_and_energy(self):
+    def test_the_scene_runner_passes_packings_energy_and_the_short_horizon(self):
         golden = veridem_golden.load(os.path.join(ROOT, "golden", "v1"))
         values = {}
         with tempfile.TemporaryDirectory() as directory:
@@ -100,6 +102,9 @@ class VeridemAgainstItsGoldenSet(unittest.TestCase):
                 elif case.kind == "energy":
                     series = self.run_case(case, directory)
                     values[case.id] = {name: series[name] for name in ("kinetic_energy", "elastic_energy")}
+                elif case.kind == "protocol" and "short-horizon" in case.flags:
+                    series = self.run_case(case, directory)
+                    values[case.id] = {name: series[name] for name in PROTOCOL_SERIES}
             candidate = os.path.join(directory, "veridem.h5")
             veridem_golden.write_candidate(candidate, "veridem scene runner", "velocity-verlet-halfstep", values)
             r = subprocess.run([VERIDEM, "check", candidate, "--golden", os.path.join(ROOT, "golden", "v1")],

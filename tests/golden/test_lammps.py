@@ -7,7 +7,8 @@
   naming the stage, and leaves no deck behind; a deck has veridem's step
   counts and strain rates;
 * the same deck under `mpirun -np 2` gives the serial results to round-off;
-* scripts/lammps-candidate + `veridem check`: LAMMPS passes every case whose
+* scripts/lammps-candidate + `veridem check`: LAMMPS (its FIRE minimiser relaxing the
+  moduli cases' strain steps) passes every case whose
   conventions it shares and fails exactly the documented ones (energy cases
   with a deforming box: LAMMPS's fix deform acts after the force, and its
   dashpot has no affine term);
@@ -210,7 +211,7 @@ def failures(report):
 class AgainstTheGoldenSet(Folder):
     def test_lammps_passes_the_shared_conventions_and_fails_exactly_the_documented_cases(self):
         golden = veridem_golden.load(GOLDEN)
-        families = [f.family for f in golden.files if f.family in ("collisions", "energy", "packings", "lattices")]
+        families = [f.family for f in golden.files if f.family in ("collisions", "energy", "packings", "lattices", "moduli")]
         report = self.candidate("lammps", *[a for f in families for a in ("--family", f)])
         self.assertEqual(report["unknown"], [])
         compared = {row["case"] for row in report["rows"]}

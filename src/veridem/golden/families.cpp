@@ -29,6 +29,19 @@ const std::vector<Family>& families() {
        "comparable step by step for codes with the same scheme (round-off tolerance). Inputs: input/particles/all, "
        "input/parameters, input/scene. Format: docs/golden-format.md.",
        false, energy_ids, energy_cases},
+      {"moduli",
+       "veridem golden cases: the moduli B, A1, A2, G of eq. (3) of relaxed random packings of 128 spheres (w = 3), isotropic "
+       "at three volume fractions and after pure shear. The values are the tangent moduli by the Hessian route in float128; the "
+       "tolerance admits the tangent or a strain probe with |e| <= 1e-6 relaxed to tau <= 1e-10, and veridem's own probes pass "
+       "it. Inputs: input/particles/all (at rest), input/parameters, input/scene. Format: docs/golden-format.md.",
+       true, moduli_ids, moduli_cases},
+      {"protocol",
+       "veridem golden cases: a reduced run of the paper's protocol (128 spheres, w = 3, v_i = 0.751, pure shear). A short "
+       "horizon of the shear is comparable step by step for codes with veridem's scheme (P, sigma_dev, F_v, F_dev, C*); the "
+       "whole path only as means over independent samples, with tolerances from the sample-to-sample spread (P, sigma_dev, "
+       "F_v, F_dev, C* and B, A1, A2, G along the path). Inputs: input/particles/all, input/parameters, input/scene. Format: "
+       "docs/golden-format.md.",
+       true, protocol_ids, protocol_cases},
   };
   return all;
 }

@@ -34,5 +34,9 @@ std::vector<std::string> lattice_ids();
 std::vector<Case> lattice_cases(const Selection& selection);
 std::vector<std::string> energy_ids();
 std::vector<Case> energy_cases(const Selection& selection);
+std::vector<std::string> moduli_ids();
+std::vector<Case> moduli_cases(const Selection& selection);
+std::vector<std::string> protocol_ids();
+std::vector<Case> protocol_cases(const Selection& selection);
 
 }  // namespace veridem::golden

@@ -57,12 +57,15 @@ inline const Glossary& flag_meanings() {
       {"moduli", "the four moduli B, A1, A2, G of eq. (3)"},
       {"closed-form", "the expected values are closed forms of the ideal state"},
       {"relaxed", "a packing relaxed to static equilibrium"},
+      {"isotropic", "prepared by isotropic compression only"},
+      {"anisotropic", "sheared before it was relaxed: anisotropic by the shear, not only by finite size (A1, A2 > 0)"},
       {"energy", "energy time series"},
       {"fixed-box", "the box does not deform"},
       {"deforming-box", "the box deforms affinely (compression or pure shear)"},
       {"persistent-contacts", "no contact opens or closes over the case: the dynamics stays smooth and comparable step by step"},
       {"protocol", "the paper's pure-shear protocol, reduced in size"},
       {"statistic", "quantities comparable only as statistics over samples (chaotic decorrelation)"},
+      {"short-horizon", "a short stretch of a chaotic run, comparable step by step before round-off differences grow"},
   };
   return f;
 }
