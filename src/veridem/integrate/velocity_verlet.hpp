@@ -23,8 +23,9 @@ template <class Model, class T> class Simulation {
   using Params = typename Model::template Params<T>;
 
   Simulation(System<T> system, Params params, T dt) : s_(std::move(system)), p_(std::move(params)), dt_(dt) {
-    r_max_ = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
-    refresh_forces();
+    const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
+    cells_.build(s_, r_max);
+    compute_forces<Model>(s_, cells_, p_, force_);
   }
 
   void step() {
@@ -81,14 +82,13 @@ template <class Model, class T> class Simulation {
   }
 
   void refresh_forces() {
-    cells_.build(s_, r_max_);
+    cells_.update(s_);  // rebuilds the neighbour list only when needed
     compute_forces<Model>(s_, cells_, p_, force_);
   }
 
   System<T> s_;
   Params p_;
   T dt_;
-  T r_max_;
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
 };

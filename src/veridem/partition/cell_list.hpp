@@ -1,18 +1,22 @@
-// Cell-list neighbour search, exact for any cuboid box.
+// The pair search: a Verlet neighbour list with a skin, built from cells.
 //
-// The box is cut into n_d = floor(L_d / (2 r_max)) cells per direction (at
-// least one), so a cell is never narrower than the largest contact distance
-// and every contact partner of a particle lies in its own or an adjacent
-// cell.  With fewer than three cells along an edge the periodic neighbours
-// -1 and +1 are the same cell (or the cell itself): the stencil is
-// de-duplicated, so no pair is visited twice.  Cells are rebuilt on every
-// call, so a strongly deformed box needs no special care.
+// (The name is the one every caller knows; it was a cell list rebuilt every
+// step before the skin was added.)  build() bins the particles into cells
+// at least 2 r_max + s wide (partition/cell_grid.hpp) and keeps every pair
+// closer than r_i + r_j + s, s the skin; update() rebuilds only when the
+// criterion of partition/skin.hpp says a pair outside the list might touch.
+// Contacts are then decided from the current positions in the run's
+// precision, exactly as partition/all_pairs.hpp decides them, and visited in
+// its order (i ascending, then j): the contact set, the branch vectors and
+// the visiting order equal the all-pairs search bit for bit, whenever the
+// list was built.  Buffers are reused, so a rebuild allocates only when the
+// list grows beyond its largest length so far.
 #pragma once
 
-#include "veridem/space/particles.hpp"
+#include "veridem/partition/cell_grid.hpp"
+#include "veridem/partition/skin.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -22,104 +26,120 @@ namespace veridem {
 
 template <class T> class CellList {
  public:
-  // Bins the particles of s; r_max is the largest radius.
+  // Builds the list for s with the default skin; r_max is the largest radius.
   void build(const System<T>& s, const T& r_max) {
-    using std::floor;
-    const Vec3<T> L = s.box.edges();
-    for (int k = 0; k < 3; ++k) {
-      if (!(L[k] > 4 * r_max))
-        throw std::runtime_error("box edge " + std::to_string(k) + " (" + to_decimal(L[k]) +
-                                 " m) is no longer than twice the largest contact distance 4 r_max = " +
-                                 to_decimal(T(4 * r_max)) + " m: minimum images would be ambiguous; use more particles");
-      const T fit = floor(L[k] / (2 * r_max));
-      cells_[k] = std::max(1, static_cast<int>(fit));
-    }
-    const int total = cells_[0] * cells_[1] * cells_[2];
-    first_.assign(total + 1, 0);
-    cell_of_.resize(s.particles.size());
-    for (std::size_t i = 0; i < s.particles.size(); ++i) {
-      cell_of_[i] = cell_index(s.particles.position[i], L);
-      ++first_[cell_of_[i] + 1];
-    }
-    for (int c = 0; c < total; ++c) first_[c + 1] += first_[c];
-    members_.resize(s.particles.size());
-    std::vector<std::size_t> fill(first_.begin(), first_.end() - 1);
-    for (std::size_t i = 0; i < s.particles.size(); ++i) members_[fill[cell_of_[i]]++] = i;
-    stencil_.resize(total);
-    for (int c = 0; c < total; ++c) stencil_[c] = neighbour_cells(coordinates(c));
+    const T r_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
+    build(s, r_max, default_skin(r_min));
   }
 
-  // Calls visit(i, j, l) for every overlapping pair i < j (same contract as
-  // for_each_overlapping_pair_all_pairs), in a deterministic order: each
-  // unordered pair of adjacent cells (c, c') with c <= c' is visited once.
+  void build(const System<T>& s, const T& r_max, const T& skin) {
+    const Vec3<T> L = s.box.edges();
+    check_edges(L, r_max);
+    r_max_ = r_max;
+    skin_ = skin;
+    edges_at_build_ = L;
+    const auto& x = s.particles.position;
+    const auto& r = s.particles.radius;
+    const std::size_t n = x.size();
+    fraction_at_build_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) fraction_at_build_[i] = x[i].cwiseQuotient(L);
+    grid_.bin(s, T(2 * r_max + skin));
+    // Candidates grouped by i (a counting sort), then each row sorted by j.
+    pairs_.clear();
+    grid_.for_each_nearby_pair([&](std::size_t a, std::size_t b) {
+      const std::size_t i = std::min(a, b), j = std::max(a, b);
+      const T reach = r[i] + r[j] + skin;
+      if (minimum_image(x[i], x[j], L).squaredNorm() < reach * reach) pairs_.push_back({i, j});
+    });
+    row_.assign(n + 1, 0);
+    for (const Pair& p : pairs_) ++row_[p.i + 1];
+    for (std::size_t i = 0; i < n; ++i) row_[i + 1] += row_[i];
+    fill_.assign(row_.begin(), row_.end() - 1);
+    partner_.resize(pairs_.size());
+    for (const Pair& p : pairs_) partner_[fill_[p.i]++] = p.j;
+    for (std::size_t i = 0; i < n; ++i) std::sort(partner_.begin() + row_[i], partner_.begin() + row_[i + 1]);
+    ++builds_;
+  }
+
+  // Rebuilds if a pair outside the list might now touch (partition/skin.hpp).
+  void update(const System<T>& s) {
+    check_edges(s.box.edges(), r_max_);
+    if (!still_valid(s)) build(s, r_max_, skin_);
+  }
+
+  // True while no pair outside the list can be in contact in s.
+  bool still_valid(const System<T>& s) const {
+    using std::sqrt;
+    const Vec3<T> L = s.box.edges();
+    const Vec3<T> inverse_L(1 / L[0], 1 / L[1], 1 / L[2]);
+    T lambda_min = L[0] / edges_at_build_[0];
+    for (int k = 1; k < 3; ++k) lambda_min = std::min(lambda_min, T(L[k] / edges_at_build_[k]));
+    const T budget = skin_budget(skin_, lambda_min, r_max_, skin_rounding(L.maxCoeff(), skin_, r_max_));
+    if (!(budget > 0)) return false;
+    // q1 >= q2: the two largest squared displacements since the build, at the current scale.
+    T q1 = 0, q2 = 0;
+    const auto& x = s.particles.position;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      Vec3<T> d;
+      for (int k = 0; k < 3; ++k) {
+        T du = x[i][k] * inverse_L[k] - fraction_at_build_[i][k];
+        if (du > T(1) / 2) du -= 1;  // nearest image: the particle crossed the boundary
+        else if (du < -T(1) / 2) du += 1;
+        d[k] = du * L[k];
+      }
+      const T q = d.squaredNorm();
+      if (q > q1) {
+        q2 = q1;
+        q1 = q;
+      } else if (q > q2) {
+        q2 = q;
+      }
+    }
+    return sqrt(q1) + sqrt(q2) < budget;
+  }
+
+  // Calls visit(i, j, l) for every overlapping pair i < j, with l the
+  // minimum image of x_j - x_i (the contract of all_pairs.hpp), in the order
+  // i ascending, then j.  s must be the system of the last build or update.
   template <class Visit> void for_each_overlapping_pair(const System<T>& s, Visit&& visit) const {
     const Vec3<T> L = s.box.edges();
     const auto& x = s.particles.position;
     const auto& r = s.particles.radius;
-    auto check = [&](std::size_t a, std::size_t b) {
-      const std::size_t i = std::min(a, b), j = std::max(a, b);
-      const Vec3<T> l = minimum_image(x[i], x[j], L);
-      const T reach = r[i] + r[j];
-      if (l.squaredNorm() < reach * reach) visit(i, j, l);
-    };
-    for (int c = 0; c + 1 < static_cast<int>(first_.size()); ++c) {
-      const Stencil& stencil = stencil_[c];
-      for (int n = 0; n < stencil.size; ++n) {
-        const int other = stencil.cells[n];
-        if (other < c) continue;
-        for (std::size_t m = first_[c]; m < first_[c + 1]; ++m) {
-          const std::size_t begin = other == c ? m + 1 : first_[other];
-          for (std::size_t o = begin; o < first_[other + 1]; ++o) check(members_[m], members_[o]);
-        }
+    for (std::size_t i = 0; i + 1 < row_.size(); ++i) {
+      for (std::size_t m = row_[i]; m < row_[i + 1]; ++m) {
+        const std::size_t j = partner_[m];
+        const Vec3<T> l = minimum_image(x[i], x[j], L);
+        const T reach = r[i] + r[j];
+        if (l.squaredNorm() < reach * reach) visit(i, j, l);
       }
     }
   }
 
-  std::array<int, 3> cells_per_edge() const { return cells_; }
+  std::size_t builds() const { return builds_; }        // full builds so far
+  std::size_t candidates() const { return partner_.size(); }  // pairs in the list
+  const T& skin() const { return skin_; }
 
  private:
-  int cell_index(const Vec3<T>& x, const Vec3<T>& L) const {
-    using std::floor;
-    std::array<int, 3> c;
-    for (int k = 0; k < 3; ++k) {
-      c[k] = static_cast<int>(floor(x[k] / L[k] * cells_[k]));
-      c[k] = std::clamp(c[k], 0, cells_[k] - 1);  // x == L after rounding lands in the last cell
-    }
-    return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
-  }
-
-  std::array<int, 3> coordinates(int index) const {
-    return {index % cells_[0], (index / cells_[0]) % cells_[1], index / (cells_[0] * cells_[1])};
-  }
-
-  struct Stencil {
-    std::array<int, 27> cells;
-    int size;
+  struct Pair {
+    std::size_t i, j;
   };
 
-  // The distinct cells adjacent to home (periodically, home included), sorted.
-  Stencil neighbour_cells(const std::array<int, 3>& home) const {
-    Stencil st;
-    auto& out = st.cells;
-    int n = 0;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int cx = (home[0] + dx + cells_[0]) % cells_[0];
-          const int cy = (home[1] + dy + cells_[1]) % cells_[1];
-          const int cz = (home[2] + dz + cells_[2]) % cells_[2];
-          out[n++] = (cz * cells_[1] + cy) * cells_[0] + cx;
-        }
-    std::sort(out.begin(), out.begin() + n);
-    st.size = static_cast<int>(std::unique(out.begin(), out.begin() + n) - out.begin());
-    return st;
+  static void check_edges(const Vec3<T>& L, const T& r_max) {
+    for (int k = 0; k < 3; ++k)
+      if (!(L[k] > 4 * r_max))
+        throw std::runtime_error("box edge " + std::to_string(k) + " (" + to_decimal(L[k]) +
+                                 " m) is no longer than twice the largest contact distance 4 r_max = " +
+                                 to_decimal(T(4 * r_max)) + " m: minimum images would be ambiguous; use more particles");
   }
 
-  std::array<int, 3> cells_{1, 1, 1};
-  std::vector<int> cell_of_;
-  std::vector<std::size_t> first_;   // members of cell c: members_[first_[c] .. first_[c+1])
-  std::vector<std::size_t> members_;
-  std::vector<Stencil> stencil_;  // per cell
+  CellGrid<T> grid_;
+  T r_max_ = 0, skin_ = 0;
+  Vec3<T> edges_at_build_;
+  std::vector<Vec3<T>> fraction_at_build_;  // x / L at the build
+  std::vector<Pair> pairs_;              // scratch of build()
+  std::vector<std::size_t> row_, fill_;  // partners of i: partner_[row_[i] .. row_[i+1])
+  std::vector<std::size_t> partner_;
+  std::size_t builds_ = 0;
 };
 
 }  // namespace veridem
