@@ -1,0 +1,138 @@
+// Whole time steps of the paper's model on a jammed packing: particle-steps
+// per second in every precision, the cost of each effect, the scaling with
+// N, and the bare contact arithmetic per precision (what a wider type costs
+// without any pair search or memory traffic around it).
+//
+//   build/bin/bench_steps PACKING.h5 [SMALL_PACKING.h5] [benchmark flags]
+//
+// PACKING.h5: a veridem run file (its last state), e.g. of
+// bench/packing-9261.toml; SMALL_PACKING.h5, tiled n x n x n for the
+// scaling (n = 1 .. 5), e.g. of bench/packing-1000.toml.  The box is fixed
+// and dt = t_c / 50 of the two smallest spheres, as in the paper.
+// scripts/bench-vs-lammps runs this next to LAMMPS on the same packing.
+#include "veridem/contact/law_registry.hpp"
+#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/pair_timescales.hpp"
+#include "veridem/integrate/velocity_verlet.hpp"
+#include "veridem/io/state_reader.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace veridem {
+namespace {
+
+using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
+using SpringDashpot = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>>;
+using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
+
+template <class T> T paper_dt(const System<T>& s) {
+  const T m = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
+  return contact_duration(reduced_mass(m, m), T(100000000), T(1)) / 50;
+}
+
+// Steps the model on s; reports particle-steps per second and rebuilds.
+template <class M, class T> void steps(benchmark::State& state, const System<T>& s) {
+  Simulation<M, T> sim(s, make_params<M>(T(100000000), T(1), T(1) / 10), paper_dt(s));
+  const std::size_t builds = sim.cells().builds();
+  for (auto _ : state) sim.step();
+  const double n = double(s.particles.size());
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(n * double(state.iterations()) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["particles"] = n;
+  state.counters["rebuilds_per_1000_steps"] = 1000.0 * double(sim.cells().builds() - builds) / double(state.iterations());
+  state.counters["candidates_per_particle"] = double(sim.cells().candidates()) / n;
+}
+
+// The packing tiled n x n x n: the same local structure at n^3 times the size.
+System<double> tiled(const System<double>& s, int n) {
+  System<double> out;
+  const Vec3<double> L = s.box.edges();
+  out.box.reference_edges = L * double(n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c)
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+          out.particles.position.push_back(s.particles.position[i] + L.cwiseProduct(Vec3<double>(a, b, c)));
+          out.particles.velocity.push_back(s.particles.velocity[i]);
+          out.particles.radius.push_back(s.particles.radius[i]);
+          out.particles.mass.push_back(s.particles.mass[i]);
+        }
+  return out;
+}
+
+// The spring's arithmetic on a fixed list of branch vectors, in T: norm,
+// normal, force, accumulated; no pair search, no scatter to particles.
+template <class T> void bare_kernel(benchmark::State& state, const System<double>& s) {
+  std::vector<Vec3<T>> branch;
+  std::vector<T> reach;
+  CellList<double> cells;
+  cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
+  cells.for_each_overlapping_pair(s, [&](std::size_t i, std::size_t j, const Vec3<double>& l) {
+    branch.push_back(l.cast<T>());
+    reach.push_back(T(s.particles.radius[i]) + T(s.particles.radius[j]));
+  });
+  const T k = 100000000;
+  for (auto _ : state) {
+    Vec3<T> total = Vec3<T>::Zero();
+    for (std::size_t c = 0; c < branch.size(); ++c) {
+      using std::sqrt;
+      const T d = sqrt(branch[c].squaredNorm());
+      total += (k * (reach[c] - d)) * (branch[c] / d);
+    }
+    benchmark::DoNotOptimize(total);
+  }
+  state.counters["contacts_per_s"] = benchmark::Counter(double(branch.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+template <class T> void register_precision(const std::string& file) {
+  const std::string name = std::string(precision_name<T>());
+  benchmark::RegisterBenchmark(("Steps/" + name).c_str(), [file](benchmark::State& st) {
+    static const System<T> s = read_state<T>(file);
+    steps<Paper, T>(st, s);
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("BareKernel/" + name).c_str(), [file](benchmark::State& st) {
+    static const System<double> s = read_state<double>(file);
+    bare_kernel<T>(st, s);
+  })->Unit(benchmark::kMicrosecond);
+}
+
+void register_all(const std::string& packing, const std::string& small) {
+  register_precision<float>(packing);
+  register_precision<double>(packing);
+  register_precision<long double>(packing);
+  register_precision<float128>(packing);
+  register_precision<bin50>(packing);
+  static const System<double> s = read_state<double>(packing);
+  benchmark::RegisterBenchmark("Effects/spring", [](benchmark::State& st) { steps<Spring, double>(st, s); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Effects/spring+dashpot", [](benchmark::State& st) { steps<SpringDashpot, double>(st, s); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Effects/spring+dashpot+background", [](benchmark::State& st) { steps<Paper, double>(st, s); })
+      ->Unit(benchmark::kMillisecond);
+  if (small.empty()) return;
+  for (int n = 1; n <= 5; ++n) {
+    benchmark::RegisterBenchmark(("Scaling/" + std::to_string(n * n * n) + "x").c_str(), [small, n](benchmark::State& st) {
+      const System<double> s = tiled(read_state<double>(small), n);
+      steps<Paper, double>(st, s);
+    })->Unit(benchmark::kMillisecond);
+  }
+}
+
+}  // namespace
+}  // namespace veridem
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (argc < 2 || argc > 3) {
+    std::fprintf(stderr, "usage: %s PACKING.h5 [SMALL_PACKING.h5] [benchmark flags]\n", argv[0]);
+    return 2;
+  }
+  veridem::register_all(argv[1], argc == 3 ? argv[2] : "");
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}
