@@ -8,9 +8,9 @@
 // Contacts are then decided from the current positions in the run's
 // precision, exactly as partition/all_pairs.hpp decides them, and visited in
 // its order (i ascending, then j): the contact set, the branch vectors and
-// the visiting order equal the all-pairs search bit for bit, whenever the
-// list was built.  Buffers are reused, so a rebuild allocates only when the
-// list grows beyond its largest length so far.
+// the visiting order equal the all-pairs search bit for bit, for the state
+// of the last build() or update().  Buffers are reused, so a rebuild
+// allocates only when the list grows beyond its largest length so far.
 #pragma once
 
 #include "veridem/partition/cell_grid.hpp"
