@@ -63,6 +63,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"unstable time step", replaced("tc_divisor = 50", "tc_divisor = 1"), "s.toml:13:14: the time step"},
         BadScene{"unknown precision", replaced("\"double\"", "\"duoble\""), "s.toml:2:13: unknown precision 'duoble' (float, double, long_double, float128, bin50); did you mean 'double'?"},
         BadScene{"unknown effect", replaced("normal_dashpot = {", "normal_dashpod = {"), "s.toml:11:18: unknown effect 'normal_dashpod'; did you mean 'normal_dashpot'?"},
+        BadScene{"unknown relaxation", good + "[probes]\nrelaxation = \"fir\"\n", "s.toml:19:14: unknown 'relaxation' 'fir' in [probes] (damped, fire); did you mean 'fire'?"},
         BadScene{"unknown parameter", replaced("gamma = 1", "gama = 1"), "unknown key 'gama' in [effects.normal_dashpot]; did you mean 'gamma'?"},
         BadScene{"dashpot without spring", replaced("linear_spring = { k = 1e8 }", ""), "needs 'linear_spring'"},
         BadScene{"force end without dashpot", replaced("normal_dashpot = { gamma = 1 }", "contact_end = \"force\""), "only differs from \"overlap\" with 'normal_dashpot'"},

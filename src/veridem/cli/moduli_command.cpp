@@ -18,13 +18,13 @@ struct ModuliArgs {
 
 void print_json(const ModuliReport& r) {
   std::printf("{\"source\": \"%s\", \"precision\": \"%s\", \"route\": \"%s\", \"k_star\": %.17g, \"B\": %.17g, "
-              "\"A1\": %.17g, \"A2\": %.17g, \"G\": %.17g, \"particles\": %zu, \"contacts\": %zu",
+              "\"A1\": %.17g, \"A2\": %.17g, \"G\": %.17g, \"particles\": %zu, \"contacts\": %zu, \"seconds\": %.3f",
               r.source.c_str(), r.precision.c_str(), r.route.c_str(), r.k_star, r.B, r.A1, r.A2, r.G, r.particles,
-              r.contacts);
+              r.contacts, r.seconds);
   if (r.route == "probe")
-    std::printf(", \"amplitude\": %.17g, \"unbalanced_force\": %.17g, \"relaxed\": %s, \"contacts_opened\": [%zu, %zu], "
-                "\"contacts_closed\": [%zu, %zu], \"relaxation_steps\": [%zu, %zu, %zu]",
-                r.amplitude, r.unbalanced_force, r.relaxed ? "true" : "false", r.opened[0], r.opened[1], r.closed[0],
+    std::printf(", \"amplitude\": %.17g, \"unbalanced_force\": %.17g, \"relaxation\": \"%s\", \"relaxed\": %s, "
+                "\"contacts_opened\": [%zu, %zu], \"contacts_closed\": [%zu, %zu], \"relaxation_steps\": [%zu, %zu, %zu]",
+                r.amplitude, r.unbalanced_force, r.relaxation.c_str(), r.relaxed ? "true" : "false", r.opened[0], r.opened[1], r.closed[0],
                 r.closed[1], r.relaxation_steps[0], r.relaxation_steps[1], r.relaxation_steps[2]);
   else
     std::printf(", \"rattlers\": %zu, \"unstable_modes\": %zu, \"residual\": %.17g", r.rattlers, r.unstable_modes, r.residual);
@@ -36,14 +36,14 @@ void print_text(const ModuliReport& r) {
   std::printf("  B/k* = %.10g   A1/k* = %.10g   A2/k* = %.10g   G/k* = %.10g   (k* = %.6g Pa)\n", r.B, r.A1, r.A2, r.G,
               r.k_star);
   if (r.route == "probe") {
-    std::printf("  amplitude %g, relaxed to unbalanced force <= %g: %s (steps: base %zu, volumetric %zu, deviatoric %zu)\n",
-                r.amplitude, r.unbalanced_force, r.relaxed ? "yes" : "NO", r.relaxation_steps[0], r.relaxation_steps[1],
-                r.relaxation_steps[2]);
+    std::printf("  amplitude %g, relaxed (%s) to unbalanced force <= %g: %s (steps: base %zu, volumetric %zu, deviatoric %zu; %.2f s)\n",
+                r.amplitude, r.relaxation.c_str(), r.unbalanced_force, r.relaxed ? "yes" : "NO", r.relaxation_steps[0],
+                r.relaxation_steps[1], r.relaxation_steps[2], r.seconds);
     std::printf("  %zu contacts; opened (lost) / closed (new) by the volumetric probe %zu/%zu, by the deviatoric probe %zu/%zu\n",
                 r.contacts, r.opened[0], r.closed[0], r.opened[1], r.closed[1]);
   } else {
-    std::printf("  %zu contacts among %zu particles, %zu rattlers left out, solve residual %.2e\n", r.contacts,
-                r.particles - r.rattlers, r.rattlers, r.residual);
+    std::printf("  %zu contacts among %zu particles, %zu rattlers left out, solve residual %.2e (%.2f s)\n", r.contacts,
+                r.particles - r.rattlers, r.rattlers, r.residual, r.seconds);
     if (r.unstable_modes)
       std::printf("  WARNING: the stiffness matrix has %zu negative eigenvalues: the state is not a stable equilibrium\n",
                   r.unstable_modes);
@@ -74,6 +74,7 @@ Command add_moduli_command(CLI::App& app) {
   c->add_option("--amplitude", q.amplitude, "Probe strain amplitude, compression positive (default: the scene's [probes], 1e-6)");
   c->add_option("--unbalanced-force", q.unbalanced_force, "Relaxation criterion tau (default: the scene's, 1e-9)");
   c->add_option("--max-duration", q.max_duration, "Longest relaxation [s] (default: the scene's, 0.01)");
+  c->add_option("--relaxation", q.relaxation, "How probes relax: damped (the scene's dynamics) or fire (FIRE) (default: the scene's, damped)");
   c->add_flag("--json", a->json, "Print one JSON object (keys B, A1, A2, G, ...)");
   return [a, c]() {
     if (a->request.state_file.empty() == a->request.lattice.empty()) {

@@ -13,7 +13,8 @@ System<double> prepared_state(const std::string& scene_text, const std::string& 
     Simulation<M, double> sim(std::move(start.system), model_params<M, double>(scene), start.dt);
     Progress quiet(false);
     const ProbeSettings<double> probes{scene.probes.amplitude.as<double>(),
-                                       {scene.probes.unbalanced_force.as<double>(), scene.probes.max_duration.as<double>()}};
+                                       {scene.probes.unbalanced_force.as<double>(), scene.probes.max_duration.as<double>(),
+                                        relaxation_method(scene.probes.relaxation, name + ": [probes] relaxation")}};
     StageRunner<M, double> runner(sim, scene.output.sample_every, probes, quiet);
     for (std::size_t i = 0; i < scene.stages.size(); ++i) runner.run(scene.stages[i], i + 1);
     System<double> s = sim.system();

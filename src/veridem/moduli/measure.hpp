@@ -24,17 +24,20 @@ struct ModuliRequest {
   Precision precision = Precision::double_;  // lattices only; a state is measured in its file's precision
   ModuliRoute route = ModuliRoute::probe;
   std::string amplitude, unbalanced_force, max_duration;  // empty: the scene's [probes] (or its defaults)
+  std::string relaxation;                                 // "damped" or "fire"; empty: the scene's (default damped)
 };
 
 struct ModuliReport {
   std::string source, precision, route;
   double k_star = 0;                  // [Pa]; B, A1, A2, G below are divided by it
+  double seconds = 0;                 // wall time of the route (relaxations or assembly and solve)
   double B = 0, A1 = 0, A2 = 0, G = 0;
   std::size_t particles = 0, contacts = 0;
   // probe route
   double amplitude = 0, unbalanced_force = 0;
   bool relaxed = true;
   std::array<std::size_t, 2> opened{}, closed{};        // volumetric, deviatoric
+  std::string relaxation;                               // the method: damped or fire
   std::array<std::size_t, 3> relaxation_steps{};        // base, volumetric, deviatoric
   // Hessian route
   std::size_t rattlers = 0, unstable_modes = 0;  // unstable: negative eigenvalues of the Hessian (not a stable state)

@@ -11,6 +11,7 @@
 #include "veridem/protocol/lattice.hpp"
 #include "veridem/scene/model_params.hpp"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace veridem {
@@ -24,6 +25,10 @@ template <class T> T decimal_option(const std::string& text, const std::string& 
   } catch (const std::exception&) {
     throw std::invalid_argument(std::string(option) + ": '" + chosen + "' is not a number");
   }
+}
+
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // What a measurement needs, whatever its source.
@@ -43,10 +48,12 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
   auto set = [&](const Moduli<T>& m) {
     r.B = double(m.B / in.k_star), r.A1 = double(m.A1 / in.k_star), r.A2 = double(m.A2 / in.k_star), r.G = double(m.G / in.k_star);
   };
+  auto started = std::chrono::steady_clock::now();
   if (route == ModuliRoute::hessian) {
     r.route = "hessian";
     Simulation<M, T> sim(in.system, in.params, in.dt);
     const LinearResponse<T> lr = linear_response<M>(sim.system(), sim.cells(), sim.params());
+    r.seconds = seconds_since(started);
     set(moduli_from_responses(lr.d_stress[0], lr.d_stress[1]));
     r.contacts = lr.contacts;
     r.rattlers = lr.rattlers;
@@ -59,7 +66,10 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
     throw std::invalid_argument("--amplitude must be nonzero and below 0.1 in magnitude");
   if (!(in.probe.equilibrium.unbalanced_force > 0)) throw std::invalid_argument("--unbalanced-force must be > 0");
   if (!(in.probe.equilibrium.max_duration > 0)) throw std::invalid_argument("--max-duration must be > 0");
+  started = std::chrono::steady_clock::now();
   const ProbeResult<T> p = probe_moduli<M>(in.system, in.params, in.dt, in.probe);
+  r.seconds = seconds_since(started);
+  r.relaxation = in.probe.equilibrium.method == RelaxationMethod::fire ? "fire" : "damped";
   set(p.moduli);
   r.amplitude = double(in.probe.amplitude);
   r.unbalanced_force = double(in.probe.equilibrium.unbalanced_force);
@@ -73,7 +83,9 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
 template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const ProbeSpec& defaults) {
   return {decimal_option<T>(q.amplitude, defaults.amplitude.decimal, "--amplitude"),
           {decimal_option<T>(q.unbalanced_force, defaults.unbalanced_force.decimal, "--unbalanced-force"),
-           decimal_option<T>(q.max_duration, defaults.max_duration.decimal, "--max-duration")}};
+           decimal_option<T>(q.max_duration, defaults.max_duration.decimal, "--max-duration"),
+           q.relaxation.empty() ? relaxation_method(defaults.relaxation, "[probes] relaxation")
+                                : relaxation_method(q.relaxation, "--relaxation")}};
 }
 
 // An ideal lattice of the paper's spheres and contacts (<r> = 1 mm).

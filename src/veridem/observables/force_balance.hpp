@@ -9,6 +9,7 @@
 #include "veridem/integrate/velocity_verlet.hpp"
 
 #include <limits>
+#include <type_traits>
 
 namespace veridem {
 
@@ -18,10 +19,13 @@ template <class T> struct ForceBalance {
   std::size_t contacts = 0;
 };
 
-template <class Model, class T> ForceBalance<T> force_balance(const Simulation<Model, T>& sim) {
+// Of any dynamics that offers system(), cells(), params() and forces() (the
+// damped Simulation, protocol/fire.hpp's Fire).
+template <class Model, class Dynamics> auto force_balance(const Dynamics& sim) {
   using Law = typename Model::contact_law;
   using std::sqrt;
-  const System<T>& s = sim.system();
+  const auto& s = sim.system();
+  using T = typename std::decay_t<decltype(s.time)>;
   T contact_force = 0, elastic = 0, kinetic = 0, net = 0;
   std::size_t contacts = 0;
   for_each_contact<Model>(s, sim.cells(), sim.params(),
@@ -40,6 +44,10 @@ template <class Model, class T> ForceBalance<T> force_balance(const Simulation<M
   b.unbalanced_force = contacts ? sqrt(net / T(n)) / (contact_force / T(contacts)) : std::numeric_limits<T>::infinity();
   b.kinetic_ratio = elastic > 0 ? kinetic / elastic : std::numeric_limits<T>::infinity();
   return b;
+}
+
+template <class Model, class T> ForceBalance<T> force_balance(const Simulation<Model, T>& sim) {
+  return force_balance<Model, Simulation<Model, T>>(sim);
 }
 
 }  // namespace veridem

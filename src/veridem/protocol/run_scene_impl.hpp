@@ -25,7 +25,8 @@ template <class M, class T> RunSummary run_model(const Scene& scene, const RunOp
   Simulation<M, T> sim(std::move(start.system), model_params<M, T>(scene), dt);
   Progress progress(options.progress);
   const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
-                                {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>()}};
+                                {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),
+                                 relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")}};
   StageRunner<M, T> runner(sim, scene.output.sample_every, probes, progress);
   std::vector<StageRecord<T>> records;
   for (std::size_t i = 0; i < scene.stages.size(); ++i) records.push_back(runner.run(scene.stages[i], i + 1));

@@ -107,7 +107,8 @@ void fraction(const Reader& r, const Number& n, const std::string& key) {
 constexpr std::string_view top_keys[] = {"seed",      "precision", "start",  "particles", "box",
                                          "effects",   "time_step", "probes", "stages",    "output"};
 constexpr std::string_view start_keys[] = {"file", "stage", "golden", "case"};
-constexpr std::string_view probe_keys[] = {"amplitude", "unbalanced_force", "max_duration"};
+constexpr std::string_view probe_keys[] = {"amplitude", "unbalanced_force", "max_duration", "relaxation"};
+constexpr std::string_view relaxation_methods[] = {"damped", "fire"};  // protocol/relax_to_equilibrium.hpp
 constexpr std::string_view particle_keys[] = {"count", "density", "radius", "list"};
 constexpr std::string_view radius_keys[] = {"distribution", "mean", "width_ratio"};
 constexpr std::string_view listed_particle_keys[] = {"position", "velocity", "radius"};
@@ -359,6 +360,16 @@ void read_probes(const Reader& r, const toml::table& t, Scene& scene) {
   read("amplitude", scene.probes.amplitude);
   read("unbalanced_force", scene.probes.unbalanced_force);
   read("max_duration", scene.probes.max_duration);
+  if (const toml::node* n = t.get("relaxation")) {
+    const std::string name = r.string(*n, "relaxation");
+    if (std::find(std::begin(relaxation_methods), std::end(relaxation_methods), name) == std::end(relaxation_methods)) {
+      std::string message = "unknown 'relaxation' '" + name + "' in [probes] (damped, fire)";
+      const std::string near = nearest_name(name, relaxation_methods);
+      if (!near.empty()) message += "; did you mean '" + near + "'?";
+      r.fail(*n, message);
+    }
+    scene.probes.relaxation = name;
+  }
 }
 
 void read_output(const Reader& r, const toml::table& t, Scene& scene) {

@@ -100,6 +100,7 @@ struct ProbeSpec {
   Number amplitude{"1e-6", 1e-6, {}};         // e, compression positive
   Number unbalanced_force{"1e-9", 1e-9, {}};  // relaxation criterion tau
   Number max_duration{"0.01", 0.01, {}};      // [s] per relaxation
+  std::string relaxation = "damped";          // "damped" or "fire" (protocol/relax_to_equilibrium.hpp)
 };
 
 struct OutputSpec {
