@@ -7,6 +7,14 @@ find_package(tomlplusplus 3 REQUIRED)                # tomlplusplus::tomlplusplu
 find_package(CLI11 2 REQUIRED CONFIG)                # CLI11::CLI11
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)   # OpenSSL::Crypto (sha256 of golden files)
 
+# CHOLMOD (libsuitesparse-dev; Debian 12's SuiteSparse 5 ships no CMake
+# package): the supernodal Cholesky of the Hessian route (moduli/cholmod_factor.hpp).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(veridem_cholmod INTERFACE IMPORTED)
+target_include_directories(veridem_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(veridem_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+
 if(VERIDEM_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)                  # GTest::gtest_main
   find_package(rapidcheck REQUIRED CONFIG)           # rapidcheck, rapidcheck_gtest (no version file)

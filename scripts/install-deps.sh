@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-dev
+  libsuitesparse-dev libopenblas0-pthread  # CHOLMOD, the Hessian route's supernodal Cholesky, and a fast BLAS for it (the reference BLAS is ~10x slower)
   libgtest-dev librapidcheck-dev libbenchmark-dev
   libhdf5-dev hdf5-tools
   libtomlplusplus-dev libcli11-dev libssl-dev

@@ -26,7 +26,7 @@ add_library(veridem_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(veridem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(veridem_core PUBLIC veridem_flags Eigen3::Eigen Boost::headers HDF5::HDF5
-                      tomlplusplus::tomlplusplus quadmath)  # quadmath: float128, ships with GCC
+                      tomlplusplus::tomlplusplus veridem_cholmod quadmath)  # quadmath: float128, ships with GCC
 target_precompile_headers(veridem_core PRIVATE veridem/linalg.hpp)
 
 # The generator of the golden datasets (docs/golden-format.md): builds cases

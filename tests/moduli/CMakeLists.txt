@@ -30,3 +30,9 @@ target_compile_definitions(fire_vs_damped_tests PRIVATE VERIDEM_PACKING_FILE="${
 target_link_libraries(fire_vs_damped_tests PRIVATE veridem_core GTest::gtest_main)
 gtest_discover_tests(fire_vs_damped_tests PROPERTIES LABELS slow FIXTURES_REQUIRED moduli_packing DISCOVERY_TIMEOUT 60)
 
+# The solve routes of the Hessian route on the same packing.
+add_executable(solver_tests test_stiffness_solve.cpp)
+target_include_directories(solver_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(solver_tests PRIVATE VERIDEM_PACKING_FILE="${VERIDEM_PACKING_FILE}")
+target_link_libraries(solver_tests PRIVATE veridem_core GTest::gtest_main)
+gtest_discover_tests(solver_tests PROPERTIES LABELS default FIXTURES_REQUIRED moduli_packing DISCOVERY_TIMEOUT 60)

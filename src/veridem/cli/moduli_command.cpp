@@ -27,7 +27,8 @@ void print_json(const ModuliReport& r) {
                 r.amplitude, r.unbalanced_force, r.relaxation.c_str(), r.relaxed ? "true" : "false", r.opened[0], r.opened[1], r.closed[0],
                 r.closed[1], r.relaxation_steps[0], r.relaxation_steps[1], r.relaxation_steps[2]);
   else
-    std::printf(", \"rattlers\": %zu, \"unstable_modes\": %zu, \"residual\": %.17g", r.rattlers, r.unstable_modes, r.residual);
+    std::printf(", \"rattlers\": %zu, \"unstable_modes\": %zu, \"residual\": %.17g, \"solver\": \"%s\"", r.rattlers,
+                r.unstable_modes, r.residual, r.solver.c_str());
   std::printf("}\n");
 }
 
@@ -42,8 +43,8 @@ void print_text(const ModuliReport& r) {
     std::printf("  %zu contacts; opened (lost) / closed (new) by the volumetric probe %zu/%zu, by the deviatoric probe %zu/%zu\n",
                 r.contacts, r.opened[0], r.closed[0], r.opened[1], r.closed[1]);
   } else {
-    std::printf("  %zu contacts among %zu particles, %zu rattlers left out, solve residual %.2e (%.2f s)\n", r.contacts,
-                r.particles - r.rattlers, r.rattlers, r.residual, r.seconds);
+    std::printf("  %zu contacts among %zu particles, %zu rattlers left out, solve residual %.2e (%s; %.2f s)\n", r.contacts,
+                r.particles - r.rattlers, r.rattlers, r.residual, r.solver.c_str(), r.seconds);
     if (r.unstable_modes)
       std::printf("  WARNING: the stiffness matrix has %zu negative eigenvalues: the state is not a stable equilibrium\n",
                   r.unstable_modes);
@@ -75,6 +76,7 @@ Command add_moduli_command(CLI::App& app) {
   c->add_option("--unbalanced-force", q.unbalanced_force, "Relaxation criterion tau (default: the scene's, 1e-9)");
   c->add_option("--max-duration", q.max_duration, "Longest relaxation [s] (default: the scene's, 0.01)");
   c->add_option("--relaxation", q.relaxation, "How probes relax: damped (the scene's dynamics) or fire (FIRE) (default: the scene's, damped)");
+  c->add_flag("--ldlt", q.ldlt_only, "Hessian route: solve by Eigen's LDL^T in the run's precision alone (the independent fallback; default: CHOLMOD, refined in wide precisions)");
   c->add_flag("--json", a->json, "Print one JSON object (keys B, A1, A2, G, ...)");
   return [a, c]() {
     if (a->request.state_file.empty() == a->request.lattice.empty()) {

@@ -75,10 +75,12 @@ template <class T> struct LinearResponse {
   std::size_t particles = 0, rattlers = 0, contacts = 0;  // in the matrix (the pinned one too) / excluded / among non-rattlers
   std::size_t unstable_modes = 0;  // negative eigenvalues of H (its inertia, stiffness_solve.hpp); 0 if stable
   T residual = 0;                  // backward error of the solve (stiffness_solve.hpp), max over modes
+  SolveRoute route = SolveRoute::ldlt;  // how H u = b was solved (stiffness_solve.hpp)
 };
 
 template <class Model, class T>
-LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p) {
+LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
+                                  bool full_precision_only = false) {  // true: always the ldlt route (stiffness_solve.hpp)
   using std::sqrt;
   const ContactNetwork<T> net = contact_network<Model>(s, cells, p);
   if (net.particles < 2) throw std::runtime_error("linear_response: no rigid contact network (fewer than 2 non-rattlers)");
@@ -86,7 +88,7 @@ LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, 
   out.particles = net.particles;
   out.rattlers = net.rattlers;
   out.contacts = net.contacts.size();
-  const StiffnessSolver<T> solver(reduced_hessian(net));
+  StiffnessSolver<T> solver(reduced_hessian(net), full_precision_only);
   out.unstable_modes = solver.negative_pivots();
   for (ProbeMode mode : probe_modes) {
     const int m = static_cast<int>(mode);
@@ -109,6 +111,7 @@ LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, 
     for (std::size_t q = 0; q < s.particles.size(); ++q)
       if (net.block_of[q] >= 0) out.non_affine[m][q] = displacement(net.block_of[q]);
   }
+  out.route = solver.route();
   if (!(out.residual <= sqrt(std::numeric_limits<T>::epsilon())))
     throw std::runtime_error("linear_response: the solve lost accuracy (backward error " + to_decimal(out.residual) +
                              " > sqrt(eps)); the stiffness matrix is too far from definite for LDL^T without pivoting");

@@ -23,6 +23,7 @@ struct ModuliRequest {
   int cells = 3;                   // lattice cubes per edge
   Precision precision = Precision::double_;  // lattices only; a state is measured in its file's precision
   ModuliRoute route = ModuliRoute::probe;
+  bool ldlt_only = false;  // Hessian route: solve by the full-precision LDL^T alone (moduli/stiffness_solve.hpp)
   std::string amplitude, unbalanced_force, max_duration;  // empty: the scene's [probes] (or its defaults)
   std::string relaxation;                                 // "damped" or "fire"; empty: the scene's (default damped)
 };
@@ -42,6 +43,7 @@ struct ModuliReport {
   // Hessian route
   std::size_t rattlers = 0, unstable_modes = 0;  // unstable: negative eigenvalues of the Hessian (not a stable state)
   double residual = 0;
+  std::string solver;  // cholmod, refined (double factor, refined in the run's precision) or ldlt
 };
 
 // Throws std::invalid_argument for a bad request and std::runtime_error for

@@ -39,7 +39,7 @@ template <class M, class T> struct ModuliInput {
   ProbeSettings<T> probe;
 };
 
-template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, ModuliRoute route) {
+template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, ModuliRoute route, bool ldlt_only) {
   using std::abs;
   ModuliReport r;
   r.precision = precision_name<T>();
@@ -52,13 +52,14 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
   if (route == ModuliRoute::hessian) {
     r.route = "hessian";
     Simulation<M, T> sim(in.system, in.params, in.dt);
-    const LinearResponse<T> lr = linear_response<M>(sim.system(), sim.cells(), sim.params());
+    const LinearResponse<T> lr = linear_response<M>(sim.system(), sim.cells(), sim.params(), ldlt_only);
     r.seconds = seconds_since(started);
     set(moduli_from_responses(lr.d_stress[0], lr.d_stress[1]));
     r.contacts = lr.contacts;
     r.rattlers = lr.rattlers;
     r.unstable_modes = lr.unstable_modes;
     r.residual = double(lr.residual);
+    r.solver = solve_route_name(lr.route);
     return r;
   }
   r.route = "probe";
@@ -102,7 +103,7 @@ template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
   ModuliInput<Paper, T> in{cubic_lattice(kind, q.cells, radius, overlap * 2 * radius, density),
                            make_params<Paper>(k, gamma, gamma_b), contact_duration(reduced_mass(m, m), k, gamma) / 50,
                            k / (2 * radius), probe_settings<T>(q, ProbeSpec{})};
-  ModuliReport r = measure(in, q.route);
+  ModuliReport r = measure(in, q.route, q.ldlt_only);
   r.source = q.lattice + " lattice, overlap " + q.overlap + " of the diameter, " + std::to_string(q.cells) + "^3 cubes";
   return r;
 }
@@ -117,7 +118,7 @@ template <class T> ModuliReport measure_state(const ModuliRequest& q) {
   System<T> system = read_state<T>(file, stage);  // the box at rest
   return with_model(scene.model_index, [&]<class M>() {
     ModuliInput<M, T> in{std::move(system), model_params<M, T>(scene), dt, k_star, probe_settings<T>(q, scene.probes)};
-    ModuliReport r = measure(in, q.route);
+    ModuliReport r = measure(in, q.route, q.ldlt_only);
     r.source = q.state_file + ", stage " + stage;
     return r;
   });
