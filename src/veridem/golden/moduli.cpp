@@ -3,8 +3,8 @@
 //
 // Oracle: the Hessian route (moduli/linear_response.hpp) in float128 on the
 // stored state, the tangent moduli.  The second route, veridem's strain
-// probes in double (moduli/probe.hpp), sets the tolerance and must pass it
-// before a case is written:
+// probes in double (moduli/probe.hpp, relaxed by FIRE), sets the tolerance
+// and must pass it before a case is written:
 //   - a one-sided probe of amplitude e is a secant; it differs from the
 //     tangent by its first-order term, measured as |M(+e) - M(-e)| / 2,
 //     plus an O(e^2) remainder, bounded here by the same amount again (x2);
@@ -75,7 +75,7 @@ template <class M> Case make_case(const Spec& spec) {
   const auto params = make_params<M>(1e8, 1.0, 0.1);
   const double dt = std::stod(dt_text), e = std::stod(amplitude_text), tau = std::stod(tau_text);
   auto probe = [&](double amplitude, double criterion) {
-    const ProbeResult<double> r = probe_moduli<M>(s, params, dt, {amplitude, {criterion, 0.02}});
+    const ProbeResult<double> r = probe_moduli<M>(s, params, dt, {amplitude, {criterion, 0.02, RelaxationMethod::fire}});
     if (!r.relaxed()) throw std::logic_error("golden moduli: a probe of " + spec.id + " did not relax");
     return in_pascal(r.moduli);
   };
@@ -113,7 +113,7 @@ template <class M> Case make_case(const Spec& spec) {
   c.text_parameters = {{"contact_end", "overlap"}};
   c.scene = "# golden case " + c.id + ": " + c.comment + "\n# Its moduli: veridem run this scene -o out.h5, then veridem moduli out.h5 "
             "[--route hessian]\nprecision = \"double\"\n\n" + toml_start("moduli", c.id) + "\n" + toml_model("1e8", "1", "0.1", "overlap", dt) +
-            "\n[probes]\namplitude = " + amplitude_text + "\nunbalanced_force = " + tau_text + "\nmax_duration = 0.02\n\n"
+            "\n[probes]\namplitude = " + amplitude_text + "\nunbalanced_force = " + tau_text + "\nmax_duration = 0.02\nrelaxation = \"fire\"\n\n"
             "[[stages]]\ntype = \"relax\"\nunbalanced_force = 1e-11\nmax_duration = 1e-4\n";
   const std::string oracle = "Hessian route (tangent moduli: affine response plus the non-affine relaxation from the stiffness "
                              "matrix, rattlers removed; moduli/linear_response.hpp) in float128 of the stored state";

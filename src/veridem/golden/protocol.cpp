@@ -136,7 +136,7 @@ template <class M> Case short_horizon_case() {
   return c;
 }
 
-const std::string statistics_probes = "[probes]\namplitude = 1e-5\nunbalanced_force = 1e-6\nmax_duration = 0.01\n";
+const std::string statistics_probes = "[probes]\namplitude = 1e-5\nunbalanced_force = 1e-6\nmax_duration = 0.01\nrelaxation = \"fire\"\n";
 const std::string statistics_stage =
     "[[stages]]\ntype = \"shear\"\nstrain_rate = -400\ndeviatoric_strain = 0.1\nprobe_every = 0.025\n";
 
@@ -165,7 +165,7 @@ template <class M> std::vector<std::vector<double>> replica(const System<double>
   }
   Simulation<M, double> sim(s, make_params<M>(1e8, 1.0, 0.1), std::stod(dt_text));
   Progress quiet(false);
-  StageRunner<M, double> runner(sim, 1000, ProbeSettings<double>{1e-5, {1e-6, 0.01}}, quiet);
+  StageRunner<M, double> runner(sim, 1000, ProbeSettings<double>{1e-5, {1e-6, 0.01, RelaxationMethod::fire}}, quiet);
   const StageRecord<double> r = runner.run(statistics_shear(), 1);
   std::vector<std::vector<double>> at(statistic_names.size());
   for (const ProbeRecord<double>& p : r.probes) {
