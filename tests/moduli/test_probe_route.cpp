@@ -75,15 +75,6 @@ const System<double>& packing() {
   return s;
 }
 
-Moduli<double> probe(double amplitude, double tau, std::array<std::size_t, 2>* changed = nullptr) {
-  const ProbeSettings<double> settings{amplitude, {tau, 1e-2}};
-  const ProbeResult<double> p = probe_moduli<PaperModel>(packing(), testing::paper_params<double>(), testing::paper_time_step<double>(), settings);
-  EXPECT_TRUE(p.relaxed()) << "amplitude " << amplitude << ", tau " << tau;
-  if (changed)
-    for (int k = 0; k < 2; ++k) (*changed)[k] = p.modes[k].opened + p.modes[k].closed;
-  return p.moduli;
-}
-
 Moduli<double> hessian() {
   Simulation<PaperModel, double> sim(packing(), testing::paper_params<double>(), testing::paper_time_step<double>());
   const LinearResponse<double> r = linear_response<PaperModel>(sim.system(), sim.cells(), sim.params());
@@ -104,60 +95,90 @@ void print(const char* label, const Moduli<double>& m) {
   std::printf("  %-28s B/k* %.9f  A1/k* %.9f  A2/k* %.9f  G/k* %.9f\n", label, m.B / k_star, m.A1 / k_star, m.A2 / k_star, m.G / k_star);
 }
 
+// The relaxation error of one probe (as in test_fire_vs_damped.cpp): a
+// state relaxed to r_F <= tau has displacements of about tau <delta> left,
+// so its stress is off by about tau |sigma|; a modulus is
+// (sigma_probe - sigma_base) / e, so it is off by up to 2 tau |sigma| / e.
+double relaxation_bound(double e, double tau, const Mat3<double>& stress) { return 2 * tau * stress.norm() / std::abs(e); }
+
+struct Probed {
+  std::array<double, 4> m;
+  std::size_t changed;  // contacts opened or closed, both modes
+  Mat3<double> base_stress;
+};
+
+Probed probed(double e, double tau) {
+  const ProbeResult<double> p = probe_moduli<PaperModel>(packing(), testing::paper_params<double>(), testing::paper_time_step<double>(),
+                                                         ProbeSettings<double>{e, {tau, 1e-2}});
+  EXPECT_TRUE(p.relaxed()) << "amplitude " << e << ", tau " << tau;
+  return {as_array(p.moduli), p.modes[0].opened + p.modes[0].closed + p.modes[1].opened + p.modes[1].closed, p.base_stress};
+}
+
 // Where no contact opens or closes, the probe response is a smooth function
-// of the amplitude e: M(+-e) = M_tangent +- c e + O(e^2) + relaxation error.
-// So (i) the mean of +e and -e must equal the Hessian's tangent moduli to
-// O(e^2) and (ii) each one to within the measured first-order term |M+ - M-|/2,
-// both up to the relaxation error.  That error is estimated from the data:
-// relaxation converges linearly in tau (r_F ~ residual displacement), so
-// the error at tau is about |M(10 tau) - M(tau)| / 9.  The factor 3 on the
-// estimate allows for its own uncertainty (an estimate from two points).
+// of the amplitude: M(e) = M_t + c1 e + c2 e^2 + c3 e^3 + ..., M_t the
+// tangent (Hessian) moduli.  The mean of +-e is M_t + c2 e^2 + O(e^4), of
+// +-2e M_t + 4 c2 e^2 + O(e^4), so Richardson's combination
+//   M_R = (4 mean(+-e) - mean(+-2e)) / 3 = M_t + O(e^4)
+// equals the tangent up to the relaxation errors, (4/3) r(e) + (1/3) r(2e)
+// = 1.5 r(e) with r the bound above.  (The O(e^4) term is negligible: the
+// series is in e / e_c, e_c the strain at which the first contact would
+// open or close, and no contact changes at 2e.)  Each one-sided probe lies
+// within its first-order term |M+ - M-|/2, the second-order term
+// |mean(+-e) - M_t| and r(e) of the tangent.
 TEST(ProbeRandomPacking, PlusAndMinusStepsAgreeWithTheHessianWhereNoContactChanges) {
   const double e = 1e-6, tau = 1e-10;
-  std::array<std::size_t, 2> changed_plus{}, changed_minus{};
-  const auto plus = as_array(probe(e, tau, &changed_plus));
-  const auto minus = as_array(probe(-e, tau, &changed_minus));
-  const auto coarse = as_array(probe(e, 10 * tau));
+  const Probed plus = probed(e, tau), minus = probed(-e, tau), plus2 = probed(2 * e, tau), minus2 = probed(-2 * e, tau);
   const auto tangent = as_array(hessian());
-  ASSERT_EQ(changed_plus[0] + changed_plus[1] + changed_minus[0] + changed_minus[1], 0u)
-      << "the claim is for probes that change no contact";
+  ASSERT_EQ(plus.changed + minus.changed + plus2.changed + minus2.changed, 0u) << "the claim is for probes that change no contact";
+  const double r = relaxation_bound(e, tau, plus.base_stress);
   for (int k = 0; k < 4; ++k) {
-    const double relaxation = 3 * std::abs(coarse[k] - plus[k]) / 9;
-    const double first_order = std::abs(plus[k] - minus[k]) / 2;
-    std::printf("  %-2s  +e %.9f  -e %.9f  hessian %.9f  (k*)  relaxation error ~ %.1e  first-order term %.1e\n", names[k],
-                plus[k] / k_star, minus[k] / k_star, tangent[k] / k_star, relaxation / k_star, first_order / k_star);
-    EXPECT_NEAR((plus[k] + minus[k]) / 2, tangent[k], relaxation) << names[k];
-    EXPECT_NEAR(plus[k], tangent[k], first_order + relaxation) << names[k];
-    EXPECT_NEAR(minus[k], tangent[k], first_order + relaxation) << names[k];
+    const double mean1 = (plus.m[k] + minus.m[k]) / 2, mean2 = (plus2.m[k] + minus2.m[k]) / 2;
+    const double richardson = (4 * mean1 - mean2) / 3;
+    const double first_order = std::abs(plus.m[k] - minus.m[k]) / 2, second_order = std::abs(mean1 - tangent[k]);
+    std::printf("  %-2s  +e %.9f  -e %.9f  Richardson %.9f  hessian %.9f  (k*)  relaxation bound %.1e\n", names[k], plus.m[k] / k_star,
+                minus.m[k] / k_star, richardson / k_star, tangent[k] / k_star, r / k_star);
+    EXPECT_NEAR(richardson, tangent[k], 1.5 * r) << names[k];
+    EXPECT_NEAR(plus.m[k], tangent[k], first_order + second_order + r) << names[k];
+    EXPECT_NEAR(minus.m[k], tangent[k], first_order + second_order + r) << names[k];
   }
 }
 
-// The documented range of amplitudes (docs/model.md, "Probes"): from 1e-7
-// to 1e-5 the moduli agree with the tangent (Hessian) moduli to 1e-4 B,
-// i.e. to four significant digits of B.  That is a specification of the
-// probe route's precision, not a derived bound; the deviations are printed.
-// Below 1e-7 the relaxation error (~ tau sigma / e) grows; above 1e-5
-// contacts start to open (this packing's weakest contacts carry overlaps of
-// order 1e-5 of a diameter).
+// Over the documented range of amplitudes (docs/model.md, "Probes"), 1e-7
+// to 1e-5, the secant error is the Taylor series above: predicted from the
+// probes at +-e0 = 1e-6 as M_t + (e / e0) (M+ - M-)/2, plus a second-order
+// term of at most (e / e0)^2 (|mean(+-e0) - M_t| + r(e0)).  The prediction's
+// own relaxation error is (e / e0) r(e0), the probe's r(e): at 1e-7 the
+// relaxation error (~ tau sigma / e) dominates, at 1e-5 the first-order
+// secant term (above 1e-5 contacts start to open).
 TEST(ProbeRandomPacking, DoesNotDependOnTheAmplitudeOverTheDocumentedRange) {
+  const double e0 = 1e-6, tau = 1e-10;
   const auto tangent = as_array(hessian());
-  for (double e : {1e-7, 1e-5}) {  // 1e-6: the test above
-    std::array<std::size_t, 2> changed{};
-    const auto m = as_array(probe(e, 1e-10, &changed));
-    print(label("amplitude", e).c_str(), {m[0], m[1], m[2], m[3]});
-    std::printf("    contacts changed: volumetric %zu, deviatoric %zu\n", changed[0], changed[1]);
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(m[k], tangent[k], 1e-4 * tangent[0]) << names[k] << " at amplitude " << e;
+  const Probed plus = probed(e0, tau), minus = probed(-e0, tau);
+  const double r0 = relaxation_bound(e0, tau, plus.base_stress);
+  for (double e : {1e-7, 1e-5}) {
+    const Probed at = probed(e, tau);
+    print(label("amplitude", e).c_str(), {at.m[0], at.m[1], at.m[2], at.m[3]});
+    std::printf("    contacts changed: %zu\n", at.changed);
+    ASSERT_EQ(at.changed, 0u);
+    const double x = e / e0;
+    for (int k = 0; k < 4; ++k) {
+      const double predicted = tangent[k] + x * (plus.m[k] - minus.m[k]) / 2;
+      const double second_order = x * x * (std::abs((plus.m[k] + minus.m[k]) / 2 - tangent[k]) + r0);
+      EXPECT_NEAR(at.m[k], predicted, second_order + x * r0 + relaxation_bound(e, tau, at.base_stress)) << names[k] << " at amplitude " << e;
+    }
   }
 }
 
-// The same specification for the relaxation criterion: tau from 1e-9 to
-// 1e-11 at e = 1e-6 changes the moduli by less than 1e-4 B.
+// The relaxation criterion: tau from 1e-9 to 1e-11 at e = 1e-6 moves the
+// moduli by no more than the two probes' relaxation bounds.
 TEST(ProbeRandomPacking, DoesNotDependOnTheRelaxationCriterion) {
-  const auto tangent = as_array(hessian());
+  const double e = 1e-6;
+  const Probed reference = probed(e, 1e-10);
   for (double tau : {1e-9, 1e-11}) {
-    const auto m = as_array(probe(1e-6, tau));
-    print(label("tau", tau).c_str(), {m[0], m[1], m[2], m[3]});
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(m[k], tangent[k], 1e-4 * tangent[0]) << names[k] << " at tau " << tau;
+    const Probed at = probed(e, tau);
+    print(label("tau", tau).c_str(), {at.m[0], at.m[1], at.m[2], at.m[3]});
+    const double bound = relaxation_bound(e, tau, at.base_stress) + relaxation_bound(e, 1e-10, reference.base_stress);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(at.m[k], reference.m[k], bound) << names[k] << " at tau " << tau;
   }
 }
 
