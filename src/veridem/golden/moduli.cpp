@@ -8,9 +8,9 @@
 //   - a one-sided probe of amplitude e is a secant; it differs from the
 //     tangent by its first-order term, measured as |M(+e) - M(-e)| / 2,
 //     plus an O(e^2) remainder, bounded here by the same amount again (x2);
-//   - a probe relaxed to tau is off by a relaxation error, estimated from
-//     tau and 10 tau assuming linear convergence, times 3 (as in
-//     docs/verification.md, "Moduli").
+//   - a probe relaxed to tau is off by at most 2 tau |sigma| / e: a state
+//     relaxed to r_F <= tau carries a stress error of about tau |sigma|, in
+//     the base and in the strained state (docs/verification.md, "Moduli").
 // Both are stress errors divided by e, so one absolute tolerance serves all
 // four moduli of a case: the largest over them.  It admits any code that
 // takes the tangent, or probes with |e| <= 1e-6 and tau <= 1e-10.
@@ -74,22 +74,22 @@ template <class M> Case make_case(const Spec& spec) {
   const System<double> s = relaxed_state(spec);
   const auto params = make_params<M>(1e8, 1.0, 0.1);
   const double dt = std::stod(dt_text), e = std::stod(amplitude_text), tau = std::stod(tau_text);
-  auto probe = [&](double amplitude, double criterion) {
-    const ProbeResult<double> r = probe_moduli<M>(s, params, dt, {amplitude, {criterion, 0.02, RelaxationMethod::fire}});
+  double stress_norm = 0;
+  auto probe = [&](double amplitude) {
+    const ProbeResult<double> r = probe_moduli<M>(s, params, dt, {amplitude, {tau, 0.02, RelaxationMethod::fire}});
     if (!r.relaxed()) throw std::logic_error("golden moduli: a probe of " + spec.id + " did not relax");
+    stress_norm = r.base_stress.norm();
     return in_pascal(r.moduli);
   };
-  const std::array<double, 4> plus = probe(e, tau), minus = probe(-e, tau), loose = probe(e, 10 * tau);
+  const std::array<double, 4> plus = probe(e), minus = probe(-e);
 
   Simulation<M, float128> wide(widen<float128>(s), make_params<M>(float128(100000000), float128(1), float128(1) / 10), float128(dt));
   const Moduli<float128> tangent = hessian_moduli<M>(wide.system(), wide.cells(), wide.params());
   const std::array<bin50, 4> value{bin50(tangent.B), bin50(tangent.A1), bin50(tangent.A2), bin50(tangent.G)};
 
-  double first_order = 0, relaxation = 0;
-  for (int q = 0; q < 4; ++q) {
-    first_order = std::max(first_order, std::abs(plus[q] - minus[q]) / 2);
-    relaxation = std::max(relaxation, 3 * std::abs(plus[q] - loose[q]));
-  }
+  double first_order = 0;
+  for (int q = 0; q < 4; ++q) first_order = std::max(first_order, std::abs(plus[q] - minus[q]) / 2);
+  const double relaxation = 2 * tau * stress_norm / e;
   const double tolerance = 2 * first_order + relaxation;
   const char* names[4] = {"B", "A1", "A2", "G"};
   for (int q = 0; q < 4; ++q)
@@ -120,7 +120,7 @@ template <class M> Case make_case(const Spec& spec) {
   char reason[400];
   std::snprintf(reason, sizeof reason,
                 "admits the tangent or a probe with |e| <= 1e-6, tau <= 1e-10: 2 x first-order term |M(+e) - M(-e)|/2 = %.3g Pa "
-                "plus 3 x |M(tau) - M(10 tau)| = %.3g Pa, of veridem's probes (which pass it)", 2 * first_order, relaxation);
+                "plus the relaxation bound 2 tau |sigma| / e = %.3g Pa, from veridem's probes (which pass it)", 2 * first_order, relaxation);
   for (int q = 0; q < 4; ++q) {
     Expected x = expected(names[q], {}, {value[q]}, "Pa", oracle, tolerance, 0, reason);
     x.convention = "eq. (3) with compression-positive strain steps e (1,1,1) and e (1,0,-1) along the box's x, y, z and signed deviators "
