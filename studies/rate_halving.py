@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """Rate-halving check of the quasi-static shear (docs/results.md, "Rate halving").
 
-Runs scenes/protocol/prepare.toml for two seeds, shears the v_i = 0.751 state
-of the first at |rate| = 100/s and 50/s and that of the second at 50/s, and
-compares sigma_dev/k*, P/k*, F_dev and C* along eps_dev.  The claim: halving
-the rate changes each curve, as an rms difference over eps_dev in [0, 0.1],
-by less than the rms difference between two samples (seeds) at the same
-rate, i.e. the rate effect is below the sample's own fluctuations.  (The rms,
+Runs scenes/protocol/prepare.toml for four seeds, shears the v_i = 0.751
+state of the first at |rate| = 100/s and 50/s and those of all four at 50/s,
+and compares sigma_dev/k*, P/k*, F_dev and C* along eps_dev.  The claim:
+halving the rate changes each curve, as an rms difference over eps_dev in
+[0, 0.1], by less than two samples (seeds) at the same rate differ, the rms
+over all six pairs of the four samples, i.e. the rate effect is below the
+sample's own fluctuations.  (Two samples give a single pair, too noisy an
+estimate of that spread: with one pair C* once came out 1.8x below its
+four-sample value.)  (The rms,
 not the largest difference: after the first large rearrangement two runs
 decorrelate, chaotically, and the largest difference of two noisy curves is
 dominated by when their jumps happen.)  Exit status 1 if it does not hold.
@@ -67,20 +70,23 @@ def curves(path):
 def main():
     veridem, work = os.path.abspath(sys.argv[1]), sys.argv[2]
     os.makedirs(work, exist_ok=True)
+    seeds = (20261214, 20261215, 20261216, 20261217)
     with concurrent.futures.ThreadPoolExecutor(2) as pool:  # two runs at a time: the machine has 2 cores
-        list(pool.map(lambda seed: prepared(veridem, work, seed), (20261214, 20261215)))
-        runs = list(pool.map(lambda sr: sheared(veridem, work, *sr), ((20261214, 100), (20261214, 50), (20261215, 50))))
-    a_fast, a_slow, b_slow = (curves(path) for path in runs)
+        list(pool.map(lambda seed: prepared(veridem, work, seed), seeds))
+        runs = list(pool.map(lambda sr: sheared(veridem, work, *sr), [(seeds[0], 100)] + [(seed, 50) for seed in seeds]))
+    a_fast, *slow = (curves(path) for path in runs)
+    a_slow = slow[0]
+    pairs = [(i, j) for i in range(len(slow)) for j in range(i + 1, len(slow))]
     grid = np.linspace(0, 0.1, 201)
     ok = True
     print(f"median inertial number: rate 100/s {a_fast['inertial_number']:.2e}, 50/s {a_slow['inertial_number']:.2e}")
-    print(f"{'quantity':10} {'rms rate 100 - rate 50':>24} {'rms seed A - seed B':>22}  {'(largest: rate, seed)':>24}  verdict")
+    print(f"{'quantity':10} {'rms rate 100 - rate 50':>24} {'rms over seed pairs':>22}  {'(largest: rate, seed)':>24}  verdict")
     for key, label, _ in QUANTITIES:
         at = lambda c: np.interp(grid, *c[key])
         rms = lambda d: np.sqrt(np.mean(d ** 2))
         rate_effect = rms(at(a_fast) - at(a_slow))
-        sample_spread = rms(at(a_slow) - at(b_slow))
-        largest = (np.max(np.abs(at(a_fast) - at(a_slow))), np.max(np.abs(at(a_slow) - at(b_slow))))
+        sample_spread = np.sqrt(np.mean([rms(at(slow[i]) - at(slow[j])) ** 2 for i, j in pairs]))
+        largest = (np.max(np.abs(at(a_fast) - at(a_slow))), max(np.max(np.abs(at(slow[i]) - at(slow[j]))) for i, j in pairs))
         verdict = "ok" if rate_effect <= sample_spread else "RATE EFFECT ABOVE SAMPLE SPREAD"
         ok &= rate_effect <= sample_spread
         print(f"{label:10} {rate_effect:24.3e} {sample_spread:22.3e}  {largest[0]:11.3e} {largest[1]:11.3e}  {verdict}")
@@ -90,8 +96,9 @@ def main():
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, 4, figsize=(15, 3.4))
         for ax, (key, label, _) in zip(axes, QUANTITIES):
-            for c, name, style in ((a_fast, "seed A, 100/s", "-"), (a_slow, "seed A, 50/s", "--"), (b_slow, "seed B, 50/s", ":")):
-                ax.plot(*c[key], style, label=name)
+            ax.plot(*a_fast[key], "-", label="seed A, 100/s")
+            for c, name in zip(slow, "ABCD"):
+                ax.plot(*c[key], "--" if name == "A" else ":", label=f"seed {name}, 50/s")
             ax.set_xlabel("ε_dev (from the v = 0.751 state)")
             ax.set_ylabel(label)
         axes[0].legend(fontsize=8)
