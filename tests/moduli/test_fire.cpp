@@ -1,9 +1,9 @@
 // FIRE as the probes' relaxation (protocol/fire.hpp, relax_to_equilibrium.hpp):
 // it reaches the same static state as the damped dynamics, within the
 // relaxation criterion, in every precision.
+#include "moduli/fixture_packing.hpp"
 #include "support/packing.hpp"
 #include "support/precisions.hpp"
-#include "veridem/io/state_reader.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
 #include "veridem/protocol/lattice.hpp"
@@ -73,15 +73,10 @@ TYPED_TEST(FireLattice, RelaxesAPerturbedLatticeBackToIt) {
 }
 
 // ---------------------------------------------------------- random packing
-// The packing of the ctest fixture moduli_packing (tests/moduli/packing-128.toml).
-const System<double>& packing() {
-  static const System<double> s = read_state<double>(VERIDEM_PACKING_FILE);
-  return s;
-}
-
 ProbeResult<double> probe(RelaxationMethod method, double e, double tau) {
   const ProbeSettings<double> settings{e, {tau, 1e-2, method}};
-  return probe_moduli<PaperModel>(packing(), testing::paper_params<double>(), testing::paper_time_step<double>(), settings);
+  return probe_moduli<PaperModel>(testing::fixture_packing(), testing::paper_params<double>(),
+                                  testing::paper_time_step<double>(), settings);
 }
 
 // Where no contact changes, a probe's response is M(+-e) = M_tangent +- c e
@@ -99,7 +94,8 @@ TEST(FireRandomPacking, PlusAndMinusStepsAgreeWithTheHessian) {
   for (const auto* p : {&plus, &minus})
     ASSERT_EQ(p->modes[0].opened + p->modes[0].closed + p->modes[1].opened + p->modes[1].closed, 0u)
         << "the claim is for probes that change no contact";
-  Simulation<PaperModel, double> sim(packing(), testing::paper_params<double>(), testing::paper_time_step<double>());
+  Simulation<PaperModel, double> sim(testing::fixture_packing(), testing::paper_params<double>(),
+                                     testing::paper_time_step<double>());
   const LinearResponse<double> lr = linear_response<PaperModel>(sim.system(), sim.cells(), sim.params());
   const Moduli<double> t = moduli_from_responses(lr.d_stress[0], lr.d_stress[1]);
   const double relaxation = 2 * tau * plus.base_stress.norm() / e;

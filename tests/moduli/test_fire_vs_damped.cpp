@@ -1,7 +1,7 @@
 // FIRE against today's damped relaxation on the fixture packing (label
 // slow: the damped probe takes about 250 000 steps, half a minute or more).
+#include "moduli/fixture_packing.hpp"
 #include "support/packing.hpp"
-#include "veridem/io/state_reader.hpp"
 #include "veridem/moduli/probe.hpp"
 
 #include <gtest/gtest.h>
@@ -14,15 +14,10 @@ namespace {
 
 using testing::PaperModel;
 
-// The packing of the ctest fixture moduli_packing (tests/moduli/packing-128.toml).
-const System<double>& packing() {
-  static const System<double> s = read_state<double>(VERIDEM_PACKING_FILE);
-  return s;
-}
-
 ProbeResult<double> probe(RelaxationMethod method, double e, double tau) {
   const ProbeSettings<double> settings{e, {tau, 1e-2, method}};
-  return probe_moduli<PaperModel>(packing(), testing::paper_params<double>(), testing::paper_time_step<double>(), settings);
+  return probe_moduli<PaperModel>(testing::fixture_packing(), testing::paper_params<double>(),
+                                  testing::paper_time_step<double>(), settings);
 }
 
 std::size_t total_steps(const ProbeResult<double>& p) {

@@ -1,10 +1,10 @@
 // The probe route (moduli/probe.hpp): against the exact strained lattice,
 // against the Hessian route on a random packing, and its independence of
 // the probe amplitude, the sign of the step and the relaxation criterion.
+#include "moduli/fixture_packing.hpp"
 #include "reference/strained_lattice.hpp"
 #include "support/packing.hpp"
 #include "support/precisions.hpp"
-#include "veridem/io/state_reader.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
 #include "veridem/protocol/lattice.hpp"
@@ -68,15 +68,9 @@ TYPED_TEST(ProbeLattice, MatchesTheExactStrainedLattice) {
 }
 
 // ---------------------------------------------------------- random packing
-// The packing of the ctest fixture moduli_packing: 128 spheres at volume
-// fraction 0.75 (tests/moduli/packing-128.toml), relaxed to r_F <= 1e-11.
-const System<double>& packing() {
-  static const System<double> s = read_state<double>(VERIDEM_PACKING_FILE);
-  return s;
-}
-
 Moduli<double> hessian() {
-  Simulation<PaperModel, double> sim(packing(), testing::paper_params<double>(), testing::paper_time_step<double>());
+  Simulation<PaperModel, double> sim(testing::fixture_packing(), testing::paper_params<double>(),
+                                     testing::paper_time_step<double>());
   const LinearResponse<double> r = linear_response<PaperModel>(sim.system(), sim.cells(), sim.params());
   return moduli_from_responses(r.d_stress[0], r.d_stress[1]);
 }
@@ -108,8 +102,8 @@ struct Probed {
 };
 
 Probed probed(double e, double tau) {
-  const ProbeResult<double> p = probe_moduli<PaperModel>(packing(), testing::paper_params<double>(), testing::paper_time_step<double>(),
-                                                         ProbeSettings<double>{e, {tau, 1e-2}});
+  const ProbeResult<double> p = probe_moduli<PaperModel>(testing::fixture_packing(), testing::paper_params<double>(),
+                                                         testing::paper_time_step<double>(), ProbeSettings<double>{e, {tau, 1e-2}});
   EXPECT_TRUE(p.relaxed()) << "amplitude " << e << ", tau " << tau;
   return {as_array(p.moduli), p.modes[0].opened + p.modes[0].closed + p.modes[1].opened + p.modes[1].closed, p.base_stress};
 }

@@ -2,9 +2,9 @@
 // in double and mixed-precision refinement in the wider precisions agree
 // with the independent full-precision LDL^T to round-off times the
 // condition, and an ill-conditioned matrix takes the fallback.
+#include "moduli/fixture_packing.hpp"
 #include "support/packing.hpp"
 #include "support/precisions.hpp"
-#include "veridem/io/state_reader.hpp"
 #include "veridem/moduli/linear_response.hpp"
 
 #include <gtest/gtest.h>
@@ -18,19 +18,13 @@ namespace {
 
 using testing::PaperModel;
 
-// The relaxed packing of the ctest fixture moduli_packing (tests/moduli/packing-128.toml).
-const System<double>& packing() {
-  static const System<double> s = read_state<double>(VERIDEM_PACKING_FILE);
-  return s;
-}
-
 template <class T> struct Problem {
   SparseMatrixOf<T> h;  // the reduced Hessian (LR4, LR6)
   VectorOf<T> b;        // the volumetric probe's load (LR5)
 };
 
 template <class T> Problem<T> packing_problem() {
-  const System<T> s = testing::cast_system<T>(packing());
+  const System<T> s = testing::cast_system<T>(testing::fixture_packing());
   Simulation<PaperModel, T> sim(s, testing::paper_params<T>(), testing::paper_time_step<T>());
   const ContactNetwork<T> net = contact_network<PaperModel>(sim.system(), sim.cells(), sim.params());
   VectorOf<T> b = affine_force_change(net, probe_direction<T>(ProbeMode::volumetric)).tail(3 * (net.particles - 1));
