@@ -3,10 +3,13 @@
 #pragma once
 
 #include "veridem/precision.hpp"
+#include "veridem/scene/scene.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <optional>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,6 +30,17 @@ inline void add_precision_option(CLI::App& command, Precision& into, const std::
           help)
       ->check(CLI::IsMember(names))
       ->default_str("double");
+}
+
+// The scene at path, or nullopt after printing "veridem: scene error: ..."
+// (the caller then exits with status 2).
+inline std::optional<Scene> load_scene_or_report(const std::string& path) {
+  try {
+    return load_scene(path);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "veridem: scene error: %s\n", e.what());
+    return std::nullopt;
+  }
 }
 
 Command add_run_command(CLI::App& app);

@@ -24,13 +24,9 @@ Command add_export_command(CLI::App& app) {
   lammps->add_option("scene", args->scene_path, "Scene file (TOML, docs/scenes.md)")->required()->check(CLI::ExistingFile);
   lammps->add_option("-o,--output", args->folder, "Folder for the deck (created)")->required();
   return [args]() {
-    Scene scene;
-    try {
-      scene = load_scene(args->scene_path);
-    } catch (const SceneError& e) {
-      std::fprintf(stderr, "veridem: scene error: %s\n", e.what());
-      return 2;
-    }
+    const std::optional<Scene> loaded = load_scene_or_report(args->scene_path);
+    if (!loaded) return 2;
+    const Scene& scene = *loaded;
     LammpsDeck deck;
     try {
       deck = lammps_deck(scene);  // everything in memory first: a refused scene leaves no folder

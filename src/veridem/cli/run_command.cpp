@@ -57,13 +57,9 @@ Command add_run_command(CLI::App& app) {
   run->add_option("-o,--output", args->output, "HDF5 output file (default: the scene's [output] file, else SCENE.h5)");
   run->add_flag("-q,--quiet", args->quiet, "No progress line");
   return [args]() {
-    Scene scene;
-    try {
-      scene = load_scene(args->scene_path);
-    } catch (const SceneError& e) {
-      std::fprintf(stderr, "veridem: scene error: %s\n", e.what());
-      return 2;
-    }
+    const std::optional<Scene> loaded = load_scene_or_report(args->scene_path);
+    if (!loaded) return 2;
+    const Scene& scene = *loaded;
     std::string output = args->output;
     if (output.empty()) output = scene.output.file;
     if (output.empty()) output = std::filesystem::path(args->scene_path).filename().replace_extension(".h5").string();
