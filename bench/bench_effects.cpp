@@ -7,7 +7,7 @@
 // Expected: Registry/spring == Handwritten/spring (the machinery is free);
 // adding the dashpot or the background costs what their arithmetic costs.
 #include "veridem/contact/forces.hpp"
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/protocol/initial_state.hpp"
 
 #include <benchmark/benchmark.h>

@@ -11,7 +11,7 @@
 // and dt = t_c / 50 of the two smallest spheres, as in the paper.
 // scripts/bench-vs-lammps runs this next to LAMMPS on the same packing.
 #include "veridem/contact/law_registry.hpp"
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/io/state_reader.hpp"

@@ -13,3 +13,7 @@ add_subdirectory(golden)
 add_test(NAME rate_halving COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/rate_halving.py $<TARGET_FILE:veridem>
                                    ${CMAKE_BINARY_DIR}/studies/rate_halving)
 set_tests_properties(rate_halving PROPERTIES LABELS slow TIMEOUT 3600)
+
+# The includes of src/veridem point down the layers of docs/layers.md.
+add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers)
+set_tests_properties(layers PROPERTIES LABELS default)

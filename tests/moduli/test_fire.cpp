@@ -1,4 +1,4 @@
-// FIRE as the probes' relaxation (protocol/fire.hpp, relax_to_equilibrium.hpp):
+// FIRE as the probes' relaxation (relax/fire.hpp, relax_to_equilibrium.hpp):
 // it reaches the same static state as the damped dynamics, within the
 // relaxation criterion, in every precision.
 #include "moduli/fixture_packing.hpp"

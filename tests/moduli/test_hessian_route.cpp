@@ -9,6 +9,7 @@
 //      B <= B_aff and G <= G_aff.
 // Packings: 128 spheres at volume fraction 0.75 (b, c, d) and 0.70 (d).
 #include "support/packing.hpp"
+#include "veridem/contact/effect_list.hpp"
 #include "veridem/moduli/linear_response.hpp"
 
 #include "reference/affine_stiffness.hpp"

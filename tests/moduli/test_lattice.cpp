@@ -30,6 +30,7 @@
 //   moduli     B = tr/9, G = (xx - zz)/2, A1 = tr/(3 sqrt3), A2 = (xx - zz)/(2 sqrt3)
 //              are each off by at most one entry's bound (plus 10 eps of the
 //              closed form's value, included in the affine term).
+#include "veridem/contact/effects/linear_spring.hpp"
 #include "veridem/contact/model.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/protocol/lattice.hpp"

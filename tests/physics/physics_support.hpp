@@ -27,10 +27,10 @@
 #pragma once
 
 #include "support/random_system.hpp"
-#include "veridem/body/background_dissipation.hpp"
+#include "veridem/contact/effects/background_dissipation.hpp"
 #include "veridem/contact/effects/linear_spring.hpp"
 #include "veridem/contact/effects/normal_dashpot.hpp"
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/model.hpp"
 #include "veridem/observables/snapshot.hpp"
 #include "veridem/partition/all_pairs.hpp"
@@ -59,7 +59,7 @@ using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, B
 template <class T> T stiffness() { return T(100000000); }
 template <class T> T density() { return T(2000); }
 
-// Parameters: veridem::make_params (contact/make_params.hpp).
+// Parameters: veridem::make_params (contact/model_parameters.hpp).
 template <class M, class T> typename M::template Params<T> params(const T& k, const T& gamma, const T& gamma_b) {
   return make_params<M>(k, gamma, gamma_b);
 }

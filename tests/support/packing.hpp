@@ -4,7 +4,7 @@
 // so every precision probes the same packing.
 #pragma once
 
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/protocol/initial_state.hpp"
 #include "veridem/protocol/stages.hpp"

@@ -11,7 +11,7 @@
 // periodic boundary and the list is rebuilt many times (both asserted).
 #include "veridem/contact/forces.hpp"
 #include "veridem/contact/law_registry.hpp"
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/partition/all_pairs.hpp"

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <type_traits>
 
 namespace veridem {
@@ -49,6 +50,14 @@ TEST(Registry, SelectsTheModelWithExactlyTheNamedEffects) {
 TEST(Registry, RefusesIncompatibleSets) {
   EXPECT_FALSE(select_model({"normal_dashpot"}, "overlap").error.empty());
   EXPECT_FALSE(select_model({"linear_spring"}, "force").error.empty());
+  EXPECT_FALSE(select_model({"background_dissipation"}, "overlap").error.empty()) << "no spring";
+}
+
+// The list of effects is the only list: every listed effect is a scene name.
+TEST(Registry, EveryListedEffectIsASceneName) {
+  EXPECT_EQ(effect_names.size(), Effects::size);
+  for (std::string_view name : {"linear_spring", "normal_dashpot", "background_dissipation"})
+    EXPECT_NE(std::find(effect_names.begin(), effect_names.end(), name), effect_names.end()) << name;
 }
 
 }  // namespace

@@ -9,6 +9,18 @@
 
 namespace veridem {
 
+// The geometry of pair (i, j) with branch vector l, with the parts only some
+// laws read (the overlap rate, the reduced radius) computed only for those.
+template <class Law, class T>
+PairGeometry<T> law_geometry(const System<T>& s, std::size_t i, std::size_t j, const Vec3<T>& l) {
+  const auto& x = s.particles;
+  PairGeometry<T> g = pair_geometry(l, x.radius[i] + x.radius[j]);
+  if constexpr (Law::reads_overlap_rate)
+    g.overlap_rate = overlap_rate(g, l, x.velocity[i], x.velocity[j], s.box.strain_rate);
+  if constexpr (Law::reads_reduced_radius) g.reduced_radius = x.radius[i] * x.radius[j] / (x.radius[i] + x.radius[j]);
+  return g;
+}
+
 // Calls visit(i, j, l, geometry, f_n) for every contact (delta > 0), where
 // f_n is the law's normal force (repulsive positive).  The force on i is
 // -f_n n and on j +f_n n.  Observables and the force loop share this, so
@@ -17,11 +29,8 @@ template <class Model, class T, class Visit>
 void for_each_contact(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
                       Visit&& visit) {
   using Law = typename Model::contact_law;
-  const auto& x = s.particles;
   cells.for_each_overlapping_pair(s, [&](std::size_t i, std::size_t j, const Vec3<T>& l) {
-    PairGeometry<T> g = pair_geometry(l, x.radius[i] + x.radius[j]);
-    if constexpr (Law::reads_overlap_rate)
-      g.overlap_rate = overlap_rate(g, l, x.velocity[i], x.velocity[j], s.box.strain_rate);
+    const PairGeometry<T> g = law_geometry<Law>(s, i, j, l);
     const T f_n = Law::normal_force(g, p.contact);
     visit(i, j, l, g, f_n);
   });

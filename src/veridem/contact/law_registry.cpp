@@ -4,17 +4,45 @@
 
 namespace veridem {
 
+namespace {
+template <EffectRole R> std::string names_with_role() {
+  std::string out;
+  [&]<class... E>(TypeList<E...>) { ((out += (out.empty() ? "'" : ", '") + std::string(E::name) + "'"), ...); }(
+      WithRole<R, Effects>{});
+  return out;
+}
+
+template <EffectRole R> std::size_t count_with_role(const std::vector<std::string>& effects) {
+  std::size_t n = 0;
+  [&]<class... E>(TypeList<E...>) {
+    ((n += std::count(effects.begin(), effects.end(), E::name)), ...);
+  }(WithRole<R, Effects>{});
+  return n;
+}
+}  // namespace
+
 ModelChoice select_model(const std::vector<std::string>& effects, std::string_view contact_end) {
-  auto named = [&](std::string_view name) { return std::find(effects.begin(), effects.end(), name) != effects.end(); };
-  const bool spring = named(LinearSpring::name);
-  const bool dashpot = named(NormalDashpot::name);
-  const bool background = named(BackgroundDissipation::name);
-  if (!spring) return {0, "every model needs 'linear_spring' (the only repulsive contact effect)"};
-  if (contact_end == EndAtZeroForce::name && !dashpot)
-    return {0, "contact_end = \"force\" only differs from \"overlap\" with 'normal_dashpot' "
-               "(a spring alone is never tensile); remove it or add the dashpot"};
-  const std::size_t law = !dashpot ? 0 : (contact_end == EndAtZeroForce::name ? 2 : 1);
-  return {law + (background ? 3 : 0), ""};
+  if (count_with_role<EffectRole::spring>(effects) != 1)
+    return {0, "a model needs exactly one spring (" + names_with_role<EffectRole::spring>() + ")"};
+  if (contact_end == EndAtZeroForce::name && count_with_role<EffectRole::damper>(effects) == 0)
+    return {0, "contact_end = \"force\" only differs from \"overlap\" with a damper (" +
+                   names_with_role<EffectRole::damper>() + "; a spring alone is never tensile); remove it or add one"};
+  std::vector<std::string_view> wanted(effects.begin(), effects.end());
+  std::sort(wanted.begin(), wanted.end());
+  std::size_t index = 0;
+  bool found = false;
+  [&]<class... M>(TypeList<M...>) {
+    std::size_t i = 0;
+    auto match = [&]<class Candidate>() {
+      std::vector<std::string_view> names = Candidate::effect_names();
+      std::sort(names.begin(), names.end());
+      if (!found && names == wanted && Candidate::contact_law::end_rule::name == contact_end) index = i, found = true;
+      ++i;
+    };
+    (match.template operator()<M>(), ...);
+  }(Registry{});
+  if (!found) return {0, "no model has exactly these effects"};  // unreachable with the checks above
+  return {index, ""};
 }
 
 }  // namespace veridem

@@ -1,41 +1,37 @@
-// The closed set of models a scene can select.  To add an effect, add it
-// here and in docs/adding_an_effect.md; nothing else chooses physics.
+// The closed set of models a scene can select, generated from the list of
+// effects (contact/effect_list.hpp): every combination of one spring, any
+// subset of the dampers, a contact end (the force end only with a damper,
+// since a spring alone is never tensile) and any subset of the body effects.
 //
-// A scene names effects; select_model() maps that set to one entry of
-// Registry (or explains why the set is not valid), once, when the scene
-// loads.  with_model() then calls the run with the model as a type, so the
-// choice is never made again inside a loop.
+// A scene names effects; select_model() finds the one model with exactly
+// those effects and that end (or explains why there is none), once, when the
+// scene loads.  with_model() then calls the run with the model as a type, so
+// the choice is never made again inside a loop, and an effect a scene does
+// not name is not compiled into its force loop.
 #pragma once
 
-#include "veridem/body/background_dissipation.hpp"
-#include "veridem/contact/effects/linear_spring.hpp"
-#include "veridem/contact/effects/normal_dashpot.hpp"
+#include "veridem/contact/effect_list.hpp"
 #include "veridem/contact/model.hpp"
+#include "veridem/contact/registry_combinations.hpp"
 
 #include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace veridem {
 
-template <class... Models> struct ModelList {
-  static constexpr std::size_t size = sizeof...(Models);
-};
+using Registry = typename detail::OverSprings<WithRole<EffectRole::spring, Effects>,
+                                              PowerSet<WithRole<EffectRole::damper, Effects>>,
+                                              PowerSet<WithRole<EffectRole::body, Effects>>>::type;
 
-using Registry = ModelList<
-    Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>,
-    Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>>,
-    Model<ContactLaw<EndAtZeroForce, LinearSpring, NormalDashpot>>,
-    Model<ContactLaw<EndAtZeroOverlap, LinearSpring>, BackgroundDissipation>,
-    Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>,
-    Model<ContactLaw<EndAtZeroForce, LinearSpring, NormalDashpot>, BackgroundDissipation>>;
-
-// Every effect name a scene may use.
-inline constexpr std::array<std::string_view, 3> effect_names{LinearSpring::name, NormalDashpot::name,
-                                                              BackgroundDissipation::name};
+// Every effect name a scene may use, in list order.
+inline constexpr auto effect_names = []<class... E>(TypeList<E...>) {
+  return std::array<std::string_view, sizeof...(E)>{E::name...};
+}(Effects{});
 
 struct ModelChoice {
   std::size_t index = 0;     // into Registry
@@ -47,7 +43,7 @@ ModelChoice select_model(const std::vector<std::string>& effects, std::string_vi
 
 namespace detail {
 template <class F, class... Models, std::size_t... I>
-decltype(auto) call_model(std::size_t index, F&& f, ModelList<Models...>, std::index_sequence<I...>) {
+decltype(auto) call_model(std::size_t index, F&& f, TypeList<Models...>, std::index_sequence<I...>) {
   using Result = decltype(f.template operator()<std::tuple_element_t<0, std::tuple<Models...>>>());
   if constexpr (std::is_void_v<Result>) {
     ((index == I ? (f.template operator()<Models>(), true) : false) || ...);

@@ -4,7 +4,9 @@
 
 #include "veridem/contact/contact_law.hpp"
 
+#include <string_view>
 #include <tuple>
+#include <vector>
 
 namespace veridem {
 
@@ -15,6 +17,13 @@ template <class Law, class... BodyEffects> struct Model {
     typename Law::template Params<T> contact;
     std::tuple<typename BodyEffects::template Params<T>...> body;
   };
+
+  // The scene names of its effects: the contact law's, then the body effects'.
+  static std::vector<std::string_view> effect_names() {
+    std::vector<std::string_view> names(Law::effect_names.begin(), Law::effect_names.end());
+    (names.push_back(BodyEffects::name), ...);
+    return names;
+  }
 
   // Sum of the body forces on one particle, in list order; with no body
   // effect this is an empty function the compiler removes.

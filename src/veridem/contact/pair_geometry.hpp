@@ -17,6 +17,7 @@ template <class T> struct PairGeometry {
   T distance;        // |l| [m]
   T overlap;         // delta [m]
   T overlap_rate;    // d delta / dt [m/s]; computed only for laws that read velocity
+  T reduced_radius;  // R* = r_i r_j / (r_i + r_j) [m]; computed only for laws that read it
 };
 
 template <class T>
@@ -27,6 +28,7 @@ PairGeometry<T> pair_geometry(const Vec3<T>& l, const T& radius_sum) {
   g.normal = l / g.distance;
   g.overlap = radius_sum - g.distance;
   g.overlap_rate = 0;
+  g.reduced_radius = 0;
   return g;
 }
 

@@ -4,6 +4,7 @@
 
 #include "veridem/protocol/stage_schedule.hpp"
 #include "veridem/protocol/starting_point.hpp"
+#include "veridem/scene/model_params.hpp"
 #include "veridem/version.hpp"
 
 #include <algorithm>
@@ -42,13 +43,16 @@ struct LammpsStage {
 };
 
 void refuse_unexportable(const Scene& scene) {
+  if (!scene.effect(std::string(LinearSpring::name)))
+    throw ExportRefused("the export writes LAMMPS's linear spring (pair granular hooke), and this scene has no '" +
+                        std::string(LinearSpring::name) + "'");
   for (std::size_t i = 0; i < scene.stages.size(); ++i) {
     const Stage& st = scene.stages[i];
     const std::string name = "stage " + std::to_string(i + 1) + " (" + st.label + ", " + st.where.str() + ")";
-    if (st.kind == StageKind::relax)
+    if (st.as<RelaxStage>())
       throw ExportRefused(name + " has no LAMMPS equivalent: it ends when veridem's equilibrium criterion is met "
                                  "(docs/model.md, \"Relaxation\"), after a number of steps known only by running it");
-    if (st.kind == StageKind::shear && st.has("probe_every"))
+    if (const auto* shear = st.as<ShearStage>(); shear && shear->probe_every)
       throw ExportRefused(name + " probes the moduli (probe_every), which needs veridem's relaxation and strain "
                                  "steps; LAMMPS has no equivalent");
   }
@@ -65,20 +69,16 @@ std::vector<LammpsStage> lammps_stages(const Scene& scene, const System<double>&
   for (std::size_t i = 0; i < scene.stages.size(); ++i) {
     const Stage& st = scene.stages[i];
     LammpsStage s{std::to_string(i + 1) + "_" + st.label, "run", {}};
-    switch (st.kind) {
-      case StageKind::randomise:
-      case StageKind::run: s.schedule = fixed_box_schedule(st.at("duration").as<double>(), dt); break;
-      case StageKind::compress:
-        s.kind = "compress";
-        s.schedule = compress_schedule(solid / box.volume(), st.at("volume_fraction").as<double>(),
-                                       st.at("strain_rate").as<double>(), dt);
-        break;
-      case StageKind::shear:
-        s.kind = "shear";
-        s.schedule = shear_schedule(st.at("strain_rate").as<double>(), st.at("deviatoric_strain").as<double>(), dt);
-        break;
-      case StageKind::relax: break;  // refused before
+    if (const auto* r = st.as<RandomiseStage>()) s.schedule = fixed_box_schedule(r->duration.as<double>(), dt);
+    if (const auto* r = st.as<RunStage>()) s.schedule = fixed_box_schedule(r->duration.as<double>(), dt);
+    if (const auto* c = st.as<CompressStage>()) {
+      s.kind = "compress";
+      s.schedule = compress_schedule(solid / box.volume(), c->volume_fraction.as<double>(), c->strain_rate.as<double>(), dt);
     }
+    if (const auto* sh = st.as<ShearStage>()) {
+      s.kind = "shear";
+      s.schedule = shear_schedule(sh->strain_rate.as<double>(), sh->deviatoric_strain.as<double>(), dt);
+    }  // relax stages are refused before
     if (!s.schedule.strain_rate.isZero())
       for (std::size_t step = 0; step < s.schedule.steps; ++step) box.strain += dt * s.schedule.strain_rate;
     stages.push_back(s);
@@ -211,7 +211,9 @@ std::string json_file(const Scene& scene, const System<double>& s, double dt, do
 
 LammpsDeck lammps_deck(const Scene& scene) {
   refuse_unexportable(scene);
-  const Start<double> start = starting_point<double>(scene);
+  const Start<double> start = with_model(scene.model_index, [&]<class M>() {
+    return starting_point<M, double>(scene, model_params<M, double>(scene));
+  });
   const std::vector<LammpsStage> stages = lammps_stages(scene, start.system, start.dt);
   return {input_deck(scene, start.system, start.dt, stages), data_file(scene, start.system),
           masses_file(start.system.particles), json_file(scene, start.system, start.dt, start.k_star, stages)};

@@ -11,7 +11,7 @@
 // Before writing, the generator checks that veridem's own trajectory meets
 // the dt bound, so a bound that did not hold would stop the generator.
 #include "reference/two_body_collision.hpp"
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/golden/families.hpp"
 #include "veridem/golden/scene_text.hpp"

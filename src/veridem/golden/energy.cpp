@@ -9,7 +9,7 @@
 // run in float128 from the same inputs).  Every input is exactly
 // representable in binary (dt = 2^-28 s, gamma_b = 0.125 kg/s, rates 10/s,
 // dyadic targets), so the float128 run solves exactly the same problem.
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/golden/families.hpp"
 #include "veridem/golden/prepared_state.hpp"
 #include "veridem/golden/scene_text.hpp"
@@ -26,19 +26,21 @@ namespace {
 const std::string dt_text = "3.7252902984619140625e-9";  // 2^-28 s, about t_c/61 of the smallest pair
 const std::string sample_text = "20";
 
+enum class Driving { fixed_box, compression, shear };
+
 struct Spec {
   std::string id, comment;
   bool damped;
-  StageKind kind;
+  Driving kind;
   std::vector<std::string> flags;
 };
 
 std::vector<Spec> specs() {
   return {
-      {"energy-undamped-fixed-box", "128 spheres, spring only, fixed box, 2000 steps", false, StageKind::run, {"energy", "undamped", "fixed-box", "polydisperse-w3"}},
-      {"energy-damped-fixed-box", "128 spheres, spring, dashpot and background damping, fixed box, 2000 steps", true, StageKind::run, {"energy", "dashpot", "background", "fixed-box", "polydisperse-w3"}},
-      {"energy-undamped-compression", "128 spheres, spring only, isotropic compression at 10/s", false, StageKind::compress, {"energy", "undamped", "deforming-box", "polydisperse-w3"}},
-      {"energy-damped-shear", "128 spheres, spring, dashpot and background damping, pure shear at -10/s", true, StageKind::shear, {"energy", "dashpot", "background", "deforming-box", "polydisperse-w3"}},
+      {"energy-undamped-fixed-box", "128 spheres, spring only, fixed box, 2000 steps", false, Driving::fixed_box, {"energy", "undamped", "fixed-box", "polydisperse-w3"}},
+      {"energy-damped-fixed-box", "128 spheres, spring, dashpot and background damping, fixed box, 2000 steps", true, Driving::fixed_box, {"energy", "dashpot", "background", "fixed-box", "polydisperse-w3"}},
+      {"energy-undamped-compression", "128 spheres, spring only, isotropic compression at 10/s", false, Driving::compression, {"energy", "undamped", "deforming-box", "polydisperse-w3"}},
+      {"energy-damped-shear", "128 spheres, spring, dashpot and background damping, pure shear at -10/s", true, Driving::shear, {"energy", "dashpot", "background", "deforming-box", "polydisperse-w3"}},
   };
 }
 
@@ -68,25 +70,17 @@ Number number(const std::string& text) { return {text, std::stod(text), {}}; }
 // The stage of a spec; the compression target is a dyadic fraction just
 // above the start's volume fraction (exact in every precision).
 Stage stage_of(const Spec& spec, const System<double>& s) {
-  Stage st{spec.kind, "", {}, {}};
-  if (spec.kind == StageKind::run) {
-    st.label = "run";
-    st.values["duration"] = number("7.450580596923828125e-6");  // 2000 steps of 2^-28 s
-  } else if (spec.kind == StageKind::compress) {
+  if (spec.kind == Driving::fixed_box) {
+    return {RunStage{number("7.450580596923828125e-6")}, "run", {}};  // 2000 steps of 2^-28 s
+  } else if (spec.kind == Driving::compression) {
     double solid = 0;
     for (double r : s.particles.radius) solid += sphere_volume(r);
     const double target = std::ceil(solid / s.box.volume() * (1 + 2e-4) * 1048576) / 1048576;
     char text[40];
     std::snprintf(text, sizeof text, "%.20f", target);  // k / 2^20 has exactly 20 decimals
-    st.label = "compress";
-    st.values["volume_fraction"] = number(text);
-    st.values["strain_rate"] = number("10");
-  } else {
-    st.label = "shear";
-    st.values["strain_rate"] = number("-10");
-    st.values["deviatoric_strain"] = number("0.0001220703125");  // 2^-13
+    return {CompressStage{number(text), number("10")}, "compress", {}};
   }
-  return st;
+  return {ShearStage{number("-10"), number("0.0001220703125"), std::nullopt}, "shear", {}};  // 2^-13
 }
 
 struct Series {
@@ -119,7 +113,12 @@ template <class M> Case make_case(const Spec& spec) {
   c.text_parameters = {{"contact_end", "overlap"}};
   const Stage st = stage_of(spec, start);
   std::string stage = "[[stages]]\ntype = \"" + st.label + "\"\n";
-  for (const auto& [key, value] : st.values) stage += key + " = " + value.decimal + "\n";
+  // keys in alphabetical order, as the files have always had them
+  if (const auto* run = st.as<RunStage>()) stage += "duration = " + run->duration.decimal + "\n";
+  if (const auto* c = st.as<CompressStage>())
+    stage += "strain_rate = " + c->strain_rate.decimal + "\nvolume_fraction = " + c->volume_fraction.decimal + "\n";
+  if (const auto* sh = st.as<ShearStage>())
+    stage += "deviatoric_strain = " + sh->deviatoric_strain.decimal + "\nstrain_rate = " + sh->strain_rate.decimal + "\n";
   c.scene = "# golden case " + c.id + ": " + c.comment + "\nprecision = \"double\"\n\n" + toml_start("energy", c.id) + "\n[effects]\n" +
             "linear_spring = { k = 1e8 }\n" + (spec.damped ? "normal_dashpot = { gamma = 1 }\nbackground_dissipation = { gamma_b = 0.125 }\n" : "") +
             "\n[time_step]\nseconds = " + dt_text + "\n\n" + stage + "\n[output]\nsample_every = " + sample_text + "\n";

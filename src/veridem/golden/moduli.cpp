@@ -14,7 +14,7 @@
 // Both are stress errors divided by e, so one absolute tolerance serves all
 // four moduli of a case: the largest over them.  It admits any code that
 // takes the tangent, or probes with |e| <= 1e-6 and tau <= 1e-10.
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/golden/families.hpp"
 #include "veridem/golden/prepared_state.hpp"
 #include "veridem/golden/scene_text.hpp"

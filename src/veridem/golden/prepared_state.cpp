@@ -8,8 +8,9 @@ namespace veridem::golden {
 std::vector<StageRecord<double>> scene_records(const std::string& scene_text, const std::string& name) {
   const Scene scene = parse_scene(scene_text, name);
   return with_model(scene.model_index, [&]<class M>() {
-    Start<double> start = starting_point<double>(scene);
-    Simulation<M, double> sim(std::move(start.system), model_params<M, double>(scene), start.dt);
+    const auto params = model_params<M, double>(scene);
+    Start<double> start = starting_point<M, double>(scene, params);
+    Simulation<M, double> sim(std::move(start.system), params, start.dt);
     Progress quiet(false);
     const ProbeSettings<double> probes{scene.probes.amplitude.as<double>(),
                                        {scene.probes.unbalanced_force.as<double>(), scene.probes.max_duration.as<double>(),

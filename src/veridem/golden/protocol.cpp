@@ -20,7 +20,7 @@
 //       add the largest difference of the probe and Hessian routes' means,
 //       so that either route passes.  Sharing the start removes the
 //       sample-to-sample spread of the preparation, which is far larger.
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/golden/families.hpp"
 #include "veridem/golden/prepared_state.hpp"
 #include "veridem/golden/scene_text.hpp"
@@ -81,10 +81,7 @@ const std::string short_stage = "[[stages]]\ntype = \"shear\"\nstrain_rate = -40
 constexpr std::size_t short_sample_every = 20;
 
 Stage short_shear() {
-  Stage st{StageKind::shear, "shear", {}, {}};
-  st.values["strain_rate"] = {"-400", -400, {}};
-  st.values["deviatoric_strain"] = {"0.00390625", 0.00390625, {}};
-  return st;
+  return {ShearStage{{"-400", -400, {}}, {"0.00390625", 0.00390625, {}}, std::nullopt}, "shear", {}};
 }
 
 template <class M, class T> std::vector<std::vector<bin50>> short_run(const System<double>& start) {
@@ -141,11 +138,7 @@ const std::string statistics_stage =
     "[[stages]]\ntype = \"shear\"\nstrain_rate = -400\ndeviatoric_strain = 0.1\nprobe_every = 0.025\n";
 
 Stage statistics_shear() {
-  Stage st{StageKind::shear, "shear", {}, {}};
-  st.values["strain_rate"] = {"-400", -400, {}};
-  st.values["deviatoric_strain"] = {"0.1", 0.1, {}};
-  st.values["probe_every"] = {"0.025", 0.025, {}};
-  return st;
+  return {ShearStage{{"-400", -400, {}}, {"0.1", 0.1, {}}, Number{"0.025", 0.025, {}}}, "shear", {}};
 }
 
 const std::vector<std::string> statistic_names{"strain_dev", "pressure", "stress_dev", "fabric_v", "fabric_dev", "coordination_nonrattler",

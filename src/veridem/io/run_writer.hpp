@@ -4,7 +4,9 @@
 #pragma once
 
 #include "veridem/io/exact_values.hpp"
-#include "veridem/protocol/stages.hpp"
+#include "veridem/observables/snapshot_fields.hpp"
+#include "veridem/records/stage_record.hpp"
+#include "veridem/scene/scene.hpp"
 #include "veridem/version.hpp"
 
 #include <functional>
@@ -12,48 +14,29 @@
 namespace veridem {
 
 namespace detail {
+// One double per component, flattened in row-major order.
+inline void append_components(std::vector<double>& out, std::size_t x) { out.push_back(double(x)); }
+template <class T> void append_components(std::vector<double>& out, const T& x) { out.push_back(static_cast<double>(x)); }
+template <class T, int R, int C> void append_components(std::vector<double>& out, const Eigen::Matrix<T, R, C>& x) {
+  for (int a = 0; a < R; ++a)
+    for (int b = 0; b < C; ++b) out.push_back(static_cast<double>(x(a, b)));
+}
+inline std::vector<std::size_t> field_shape(std::size_t n, std::size_t components) {
+  if (components == 1) return {n};
+  if (components == 3) return {n, 3};
+  return {n, 3, 3};
+}
+
+// The time series of a stage, one dataset per field of the snapshot table
+// (observables/snapshot_fields.hpp).
 template <class T> void write_series(const h5::Node& g, const std::vector<Snapshot<T>>& series) {
-  const std::size_t n = series.size();
-  auto scalar = [&](const char* name, auto get, const char* units) {
+  for_each_snapshot_field([&](const SnapshotField& field, auto get) {
     std::vector<double> v;
-    for (const auto& s : series) v.push_back(static_cast<double>(get(s)));
-    g.dataset(name, v, {n}).attribute("units", units);
-  };
-  auto vector3 = [&](const char* name, auto get, const char* units) {
-    std::vector<double> v;
-    for (const auto& s : series)
-      for (int k = 0; k < 3; ++k) v.push_back(static_cast<double>(get(s)[k]));
-    g.dataset(name, v, {n, 3}).attribute("units", units);
-  };
-  auto tensor = [&](const char* name, auto get, const char* units) {
-    std::vector<double> v;
-    for (const auto& s : series)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) v.push_back(static_cast<double>(get(s)(a, b)));
-    g.dataset(name, v, {n, 3, 3}).attribute("units", units);
-  };
-  scalar("time", [](const auto& s) { return s.time; }, "s");
-  vector3("strain", [](const auto& s) { return s.strain; }, "1");
-  vector3("edges", [](const auto& s) { return s.edges; }, "m");
-  scalar("volume_fraction", [](const auto& s) { return s.volume_fraction; }, "1");
-  tensor("stress", [](const auto& s) { return s.stress; }, "Pa");
-  tensor("fabric", [](const auto& s) { return s.fabric; }, "1");
-  scalar("pressure", [](const auto& s) { return s.pressure; }, "Pa");
-  scalar("stress_dev", [](const auto& s) { return s.stress_dev; }, "Pa");
-  scalar("stress_dev_signed", [](const auto& s) { return s.stress_dev_signed; }, "Pa");
-  scalar("fabric_v", [](const auto& s) { return s.fabric_v; }, "1");
-  scalar("fabric_dev", [](const auto& s) { return s.fabric_dev; }, "1");
-  scalar("fabric_dev_signed", [](const auto& s) { return s.fabric_dev_signed; }, "1");
-  scalar("strain_v", [](const auto& s) { return s.strain_v; }, "1");
-  scalar("strain_dev", [](const auto& s) { return s.strain_dev; }, "1");
-  scalar("coordination", [](const auto& s) { return s.coordination; }, "1");
-  scalar("coordination_nonrattler", [](const auto& s) { return s.coordination_nonrattler; }, "1");
-  scalar("rattler_fraction", [](const auto& s) { return s.rattler_fraction; }, "1");
-  scalar("kinetic_energy", [](const auto& s) { return s.kinetic_energy; }, "J");
-  scalar("elastic_energy", [](const auto& s) { return s.elastic_energy; }, "J");
-  scalar("dissipation_rate", [](const auto& s) { return s.dissipation_rate; }, "W");
-  scalar("inertial_number", [](const auto& s) { return s.inertial_number; }, "1");
-  scalar("contacts", [](const auto& s) { return double(s.contacts); }, "1");
+    for (const auto& s : series) append_components(v, get(s));
+    const std::size_t components = series.empty() ? 1 : v.size() / series.size();
+    g.dataset(std::string(field.name), v, field_shape(series.size(), components))
+        .attribute("units", std::string(field.units));
+  });
 }
 }  // namespace detail
 

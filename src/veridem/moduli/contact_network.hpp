@@ -1,16 +1,13 @@
 // The rigid contact network of a static snapshot, the input of the linear-
 // response route (linear_response.hpp): the contacts among non-rattlers,
-// each with its geometry and its spring force f = k delta.
+// each with its geometry, its spring force f(delta) and its stiffness
+// k = df/d delta = -df/d|l|, both from the contact law's spring.
 //
 // Only the conservative part of the contact law enters: the state is static,
-// and the dashpot acts on the overlap rate, which is zero in equilibrium.  The
-// route is derived for a linear spring (f = k delta, df/d|l| = -k), so the
-// law's only conservative effect must be LinearSpring (checked at compile
-// time); k is read from the law's parameter tuple.
+// and a damper acts on the overlap rate, which is zero in equilibrium.
 #pragma once
 
 #include "veridem/contact/contact_law.hpp"
-#include "veridem/contact/effects/linear_spring.hpp"
 #include "veridem/observables/contact_sums.hpp"
 
 #include <tuple>
@@ -20,39 +17,26 @@
 
 namespace veridem {
 
-// True for a ContactLaw whose conservative effects are exactly one LinearSpring.
-template <class Law> struct HasSpringOnlyElasticity : std::false_type {};
-template <class End, class... Effects>
-struct HasSpringOnlyElasticity<ContactLaw<End, Effects...>>
-    : std::bool_constant<(0 + ... + int(std::is_same_v<Effects, LinearSpring>)) == 1 &&
-                         ((std::is_same_v<Effects, LinearSpring> || !Conservative<Effects, double>) && ...)> {};
-
-template <class Model, class T> T spring_stiffness(const typename Model::template Params<T>& p) {
-  static_assert(HasSpringOnlyElasticity<typename Model::contact_law>::value,
-                "the linear-response route needs a contact law whose only conservative effect is LinearSpring");
-  return std::get<typename LinearSpring::template Params<T>>(p.contact.of_effect).k;
-}
-
 template <class T> struct NetworkContact {
   int i, j;        // matrix blocks of the two particles; l = x_j - x_i (minimum image)
   Vec3<T> normal;  // n = l / |l|
   T distance;      // |l| [m]
-  T force;         // f = k delta [N], repulsive positive
+  T force;         // f(delta) of the spring [N], repulsive positive
+  T stiffness;     // k = df/d delta [N/m]
 };
 
 template <class T> struct ContactNetwork {
   std::vector<NetworkContact<T>> contacts;
   std::vector<int> block_of;  // particle -> matrix block 0 .. particles-1, or -1 for a rattler
   std::size_t particles = 0, rattlers = 0;
-  T k = 0;                    // spring stiffness [N/m]
   T volume = 0;               // box volume [m^3]
   Mat3<T> stress = Mat3<T>::Zero();  // (1/V) sum over the network's contacts of f |l| n n^T [Pa]
 };
 
 template <class Model, class T>
 ContactNetwork<T> contact_network(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p) {
+  using Law = typename Model::contact_law;
   ContactNetwork<T> net;
-  net.k = spring_stiffness<Model, T>(p);
   net.volume = s.box.volume();
   struct Found {
     std::size_t i, j;
@@ -72,8 +56,8 @@ ContactNetwork<T> contact_network(const System<T>& s, const CellList<T>& cells, 
     else net.block_of[q] = static_cast<int>(net.particles++);
   for (const Found& c : found) {
     if (rattler[c.i] || rattler[c.j]) continue;
-    const T f = net.k * c.g.overlap;
-    net.contacts.push_back({net.block_of[c.i], net.block_of[c.j], c.g.normal, c.g.distance, f});
+    const T f = Law::elastic_force(c.g, p.contact);
+    net.contacts.push_back({net.block_of[c.i], net.block_of[c.j], c.g.normal, c.g.distance, f, Law::stiffness(c.g, p.contact)});
     net.stress += (f * c.g.distance) * (c.g.normal * c.g.normal.transpose());
   }
   net.stress /= net.volume;

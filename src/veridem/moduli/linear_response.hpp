@@ -3,8 +3,10 @@
 // (Hessian) matrix of the contact network gives the non-affine relaxation
 // of a probe exactly, to linear order in its amplitude.
 //
-// Setting: a static packing in force balance with linear springs f = k delta,
-// delta = r_i + r_j - |l| (contact_network.hpp).  A probe of amplitude e
+// Setting: a static packing in force balance with elastic springs f(delta),
+// delta = r_i + r_j - |l|, of stiffness k = df/d delta per contact (the law's
+// spring: k constant for the linear spring, 2 E* sqrt(R* delta) for Hertz;
+// contact_network.hpp).  A probe of amplitude e
 // (compression positive) along d = probe_direction(mode) (moduli.hpp),
 // D = diag(d), changes the box's true strain by -e d.  Per unit e:
 //
@@ -78,11 +80,11 @@ template <class T> struct LinearResponse {
   SolveRoute route = SolveRoute::ldlt;  // how H u = b was solved (stiffness_solve.hpp)
 };
 
-template <class Model, class T>
-LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
-                                  bool full_precision_only = false) {  // true: always the ldlt route (stiffness_solve.hpp)
+// The response of a contact network; depends on the precision only, not on
+// the model (so the solver is compiled once per precision).
+// full_precision_only: always the ldlt route (stiffness_solve.hpp).
+template <class T> LinearResponse<T> network_response(const ContactNetwork<T>& net, bool full_precision_only) {
   using std::sqrt;
-  const ContactNetwork<T> net = contact_network<Model>(s, cells, p);
   if (net.particles < 2) throw std::runtime_error("linear_response: no rigid contact network (fewer than 2 non-rattlers)");
   LinearResponse<T> out;
   out.particles = net.particles;
@@ -102,13 +104,13 @@ LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, 
     };
     Mat3<T> affine = Mat3<T>::Zero(), relaxation = Mat3<T>::Zero();
     for (const NetworkContact<T>& c : net.contacts) {
-      affine += stress_tangent(c, net.k, affine_branch_change(c, d));
-      relaxation += stress_tangent(c, net.k, Vec3<T>(displacement(c.j) - displacement(c.i)));
+      affine += stress_tangent(c, affine_branch_change(c, d));
+      relaxation += stress_tangent(c, Vec3<T>(displacement(c.j) - displacement(c.i)));
     }
     out.d_stress_affine[m] = affine / net.volume + net.stress * d.sum();
     out.d_stress[m] = out.d_stress_affine[m] + relaxation / net.volume;
-    out.non_affine[m].assign(s.particles.size(), Vec3<T>::Zero());
-    for (std::size_t q = 0; q < s.particles.size(); ++q)
+    out.non_affine[m].assign(net.block_of.size(), Vec3<T>::Zero());
+    for (std::size_t q = 0; q < net.block_of.size(); ++q)
       if (net.block_of[q] >= 0) out.non_affine[m][q] = displacement(net.block_of[q]);
   }
   out.route = solver.route();
@@ -116,6 +118,12 @@ LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, 
     throw std::runtime_error("linear_response: the solve lost accuracy (backward error " + to_decimal(out.residual) +
                              " > sqrt(eps)); the stiffness matrix is too far from definite for LDL^T without pivoting");
   return out;
+}
+
+template <class Model, class T>
+LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
+                                  bool full_precision_only = false) {
+  return network_response(contact_network<Model>(s, cells, p), full_precision_only);
 }
 
 // Eq. (3) from the relaxed responses.

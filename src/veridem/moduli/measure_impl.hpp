@@ -2,7 +2,7 @@
 // instantiation files.
 #pragma once
 
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/io/state_reader.hpp"
 #include "veridem/moduli/linear_response.hpp"

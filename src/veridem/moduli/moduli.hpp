@@ -9,7 +9,7 @@
 //   deviatoric  delta eps = e (1, 0, -1):  delta eps_dev = sqrt3 e   (eq. 1, signed)
 // Eq. (1) is a magnitude, so it has no derivative at an isotropic state.  We
 // use its signed projection on the pure-shear direction of the paper's path,
-//   Q_dev^s = (sqrt3 / 2) (Q_xx - Q_zz),
+//   Q_dev^s = (sqrt3 / 2) (Q_xx - Q_zz)   (observables/tensor_invariants.hpp),
 // which equals eq. (1) whenever the deviator of Q is e (1, 0, -1) with e > 0
 // (the paper's strain path and, by symmetry, its stress response), and is
 // linear in Q.  Then eq. (3):
@@ -20,6 +20,7 @@
 #pragma once
 
 #include "veridem/linalg.hpp"
+#include "veridem/observables/tensor_invariants.hpp"
 
 #include <array>
 #include <string_view>
@@ -35,12 +36,6 @@ inline constexpr std::string_view probe_mode_name(ProbeMode m) {
 // The compression-positive strain direction of a probe (diagonal).
 template <class T> Vec3<T> probe_direction(ProbeMode mode) {
   return mode == ProbeMode::volumetric ? Vec3<T>(1, 1, 1) : Vec3<T>(1, 0, -1);
-}
-
-// Q_dev^s = (sqrt3/2)(Q_xx - Q_zz), the signed deviatoric part (see above).
-template <class T> T signed_deviatoric(const Mat3<T>& q) {
-  using std::sqrt;
-  return sqrt(T(3)) / 2 * (q(0, 0) - q(2, 2));
 }
 
 template <class T> struct Moduli {

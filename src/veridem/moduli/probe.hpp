@@ -13,7 +13,7 @@
 
 #include "veridem/moduli/moduli.hpp"
 #include "veridem/observables/contact_sums.hpp"
-#include "veridem/protocol/relax_to_equilibrium.hpp"
+#include "veridem/relax/relax_to_equilibrium.hpp"
 
 #include <algorithm>
 #include <array>

@@ -16,9 +16,9 @@ template <class T> using SparseMatrixOf = Eigen::SparseMatrix<T>;  // column-maj
 template <class T> using VectorOf = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
 // (LR3) K = dh/dl for the force h = f(|l|) n on j: -k n n^T + (f/|l|)(I - n n^T).
-template <class T> Mat3<T> pair_tangent(const NetworkContact<T>& c, const T& k) {
+template <class T> Mat3<T> pair_tangent(const NetworkContact<T>& c) {
   const Mat3<T> nn = c.normal * c.normal.transpose();
-  return (c.force / c.distance) * (Mat3<T>::Identity() - nn) - k * nn;
+  return (c.force / c.distance) * (Mat3<T>::Identity() - nn) - c.stiffness * nn;
 }
 
 // (LR2) the affine part of dl per unit probe amplitude: -D l, D = diag(direction).
@@ -28,9 +28,9 @@ template <class T> Vec3<T> affine_branch_change(const NetworkContact<T>& c, cons
 
 // (LR7) dg = (dg/dl) w for g(l) = f(|l|) l l^T / |l|:
 // -(k |l| + f)(n.w) n n^T + f (w n^T + n w^T).
-template <class T> Mat3<T> stress_tangent(const NetworkContact<T>& c, const T& k, const Vec3<T>& w) {
+template <class T> Mat3<T> stress_tangent(const NetworkContact<T>& c, const Vec3<T>& w) {
   const Vec3<T>& n = c.normal;
-  return (-(k * c.distance + c.force) * n.dot(w)) * (n * n.transpose()) +
+  return (-(c.stiffness * c.distance + c.force) * n.dot(w)) * (n * n.transpose()) +
          c.force * (w * n.transpose() + n * w.transpose());
 }
 
@@ -47,7 +47,7 @@ template <class T> SparseMatrixOf<T> reduced_hessian(const ContactNetwork<T>& ne
       for (int q = 0; q < 3; ++q) entries.emplace_back(3 * (a - 1) + r, 3 * (b - 1) + q, m(r, q));
   };
   for (const NetworkContact<T>& c : net.contacts) {
-    const Mat3<T> S = -pair_tangent(c, net.k);
+    const Mat3<T> S = -pair_tangent(c);
     add_block(c.i, c.i, S);
     add_block(c.j, c.j, S);
     add_block(c.i, c.j, -S);
@@ -63,7 +63,7 @@ template <class T> SparseMatrixOf<T> reduced_hessian(const ContactNetwork<T>& ne
 template <class T> VectorOf<T> affine_force_change(const ContactNetwork<T>& net, const Vec3<T>& direction) {
   VectorOf<T> b = VectorOf<T>::Zero(3 * static_cast<Eigen::Index>(net.particles));
   for (const NetworkContact<T>& c : net.contacts) {
-    const Vec3<T> df = pair_tangent(c, net.k) * affine_branch_change(c, direction);
+    const Vec3<T> df = pair_tangent(c) * affine_branch_change(c, direction);
     b.template segment<3>(3 * c.j) += df;
     b.template segment<3>(3 * c.i) -= df;
   }

@@ -20,7 +20,7 @@ template <class T> struct ForceBalance {
 };
 
 // Of any dynamics that offers system(), cells(), params() and forces() (the
-// damped Simulation, protocol/fire.hpp's Fire).
+// damped Simulation, relax/fire.hpp's Fire).
 template <class Model, class Dynamics> auto force_balance(const Dynamics& sim) {
   using Law = typename Model::contact_law;
   using std::sqrt;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include "veridem/integrate/velocity_verlet.hpp"
-#include "veridem/moduli/moduli.hpp"
 #include "veridem/observables/contact_sums.hpp"
 #include "veridem/observables/tensor_invariants.hpp"
 

@@ -20,4 +20,13 @@ template <class T> T deviatoric_magnitude(const Mat3<T>& q) {
   return sqrt(3 * s.cwiseProduct(s).sum() / 2);
 }
 
+// Q_dev^s = (sqrt3/2)(Q_xx - Q_zz), the signed deviatoric part: it equals
+// eq. (1) whenever the deviator of Q is e (1, 0, -1) with e > 0 (the paper's
+// pure-shear path), and it is linear in Q, so it has a derivative at an
+// isotropic state where eq. (1) has none (moduli/moduli.hpp).
+template <class T> T signed_deviatoric(const Mat3<T>& q) {
+  using std::sqrt;
+  return sqrt(T(3)) / 2 * (q(0, 0) - q(2, 2));
+}
+
 }  // namespace veridem

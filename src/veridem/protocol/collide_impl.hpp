@@ -1,7 +1,7 @@
 // The body of collide_in<T>; included by the per-precision instantiation files.
 #pragma once
 
-#include "veridem/contact/make_params.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/protocol/collide.hpp"
 #include "veridem/protocol/collision.hpp"
@@ -63,13 +63,14 @@ template <class T> CollideResult collide_in(const CollideInput& in) {
   c.v1 = v0 * c.m2 / (c.m1 + c.m2);
   c.v2 = -v0 * c.m1 / (c.m1 + c.m2);
 
-  std::vector<std::string> effects{"linear_spring"};
-  if (gamma > 0) effects.push_back("normal_dashpot");
-  if (gamma_b > 0) effects.push_back("background_dissipation");
+  std::vector<std::string> effects{std::string(LinearSpring::name)};
+  if (gamma > 0) effects.emplace_back(NormalDashpot::name);
+  if (gamma_b > 0) effects.emplace_back(BackgroundDissipation::name);
   const bool force_end = in.end == "force" && gamma > 0;  // without a dashpot the two ends coincide
   const ModelChoice choice = select_model(effects, force_end ? "force" : "overlap");
+  // The contact lasts less than 200 undamped half periods (a generous bound).
   const CollisionMeasurement<T> m = with_model(choice.index, [&]<class M>() {
-    return measure_collision<M>(c, make_params<M>(k, gamma, gamma_b), k, gamma, force_end);
+    return measure_collision<M>(c, make_params<M>(k, gamma, gamma_b), T(200 * half_period));
   });
 
   const System<T> start = collision_system(c);

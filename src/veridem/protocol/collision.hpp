@@ -5,8 +5,9 @@
 // cube of edge 4 (r1 + r2), a surface gap `gap` apart, approaching with
 // relative speed v0 and zero total momentum.  Measured from the trajectory:
 //   t_start  when the overlap delta first turns positive,
-//   t_end    when delta returns to 0 (contact_end = overlap) or the force
-//            k delta + gamma d delta/dt reaches 0 (contact_end = force),
+//   t_end    when delta returns to 0 (contact_end = overlap) or the law's
+//            force before its end rule (k delta + gamma d delta/dt for the
+//            paper's law) reaches 0 (contact_end = force),
 //   t_c = t_end - t_start,  e = -u(t_end) / u(t_start),  u = d delta/dt,
 //   e_separation = -u / u(t_start) when delta returns to 0: for the force end
 //            after the spheres flew apart freely (no force between t_end and
@@ -19,6 +20,7 @@
 #include "veridem/integrate/velocity_verlet.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 namespace veridem {
 
@@ -48,9 +50,12 @@ template <class T> System<T> collision_system(const CollisionSetup<T>& c) {
   return s;
 }
 
+// `bound` is the longest the contact may take [s] after the spheres meet.
 template <class Model, class T>
 CollisionMeasurement<T> measure_collision(const CollisionSetup<T>& c, const typename Model::template Params<T>& params,
-                                          const T& k, const T& gamma, bool ends_at_zero_force) {
+                                          const T& bound) {
+  using Law = typename Model::contact_law;
+  constexpr bool ends_at_zero_force = std::is_same_v<typename Law::end_rule, EndAtZeroForce>;
   Simulation<Model, T> sim(collision_system(c), params, c.dt);
   struct Sample {
     T time, overlap, rate, force;
@@ -58,21 +63,18 @@ CollisionMeasurement<T> measure_collision(const CollisionSetup<T>& c, const type
   auto sample = [&]() {
     const System<T>& s = sim.system();
     const Vec3<T> l = minimum_image(s.particles.position[0], s.particles.position[1], s.box.edges());
-    const T overlap = c.r1 + c.r2 - l.x();
-    const T rate = s.particles.velocity[0].x() - s.particles.velocity[1].x();
-    return Sample{s.time, overlap, rate, k * overlap + gamma * rate};
+    // head-on along x: n = (1, 0, 0), |l| = l_x
+    PairGeometry<T> g{Vec3<T>(1, 0, 0), l.x(), c.r1 + c.r2 - l.x(),
+                      s.particles.velocity[0].x() - s.particles.velocity[1].x(), c.r1 * c.r2 / (c.r1 + c.r2)};
+    return Sample{s.time, g.overlap, g.overlap_rate, Law::force_before_end(g, params.contact)};
   };
   auto crossing = [](const Sample& a, const Sample& b, T Sample::*of) {
     const T w = (a.*of) / ((a.*of) - (b.*of));  // fraction of the step at which `of` crosses 0
     return Sample{a.time + w * (b.time - a.time), 0, a.rate + w * (b.rate - a.rate), 0};
   };
   using std::abs;
-  using std::sqrt;
-  const T m_red = c.m1 * c.m2 / (c.m1 + c.m2);
   const T approach_time = c.gap / abs(c.v1 - c.v2);
-  // Generous bound: the approach plus 200 undamped half periods.
-  const T bound = approach_time * 4 + 200 * pi<T>() / sqrt(k / m_red);
-  const std::size_t max_steps = static_cast<std::size_t>(bound / c.dt) + 10;
+  const std::size_t max_steps = static_cast<std::size_t>((approach_time * 4 + bound) / c.dt) + 10;
   CollisionMeasurement<T> m{};
   Sample previous = sample();
   bool touching = false;

@@ -36,9 +36,8 @@ template <class T> System<T> initial_system(const Scene& scene, RandomStream& ra
       p.radius.push_back(e.radius.as<T>());
     }
   } else {
-    const T mean = scene.particles.radius->mean.as<T>();
     const T w = scene.particles.radius->width_ratio.as<T>();
-    const T r_min = 2 * mean / (1 + w);
+    const T r_min = scene.particles.radius->r_min<T>();
     const T r_max = w * r_min;
     for (std::size_t i = 0; i < scene.particles.count; ++i) p.radius.push_back(r_min + T(random.uniform()) * (r_max - r_min));
     p.position.assign(p.radius.size(), Vec3<T>::Zero());

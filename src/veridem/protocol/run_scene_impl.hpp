@@ -3,6 +3,7 @@
 #pragma once
 
 #include "veridem/io/run_writer.hpp"
+#include "veridem/observables/snapshot_fields.hpp"
 #include "veridem/protocol/run_scene.hpp"
 #include "veridem/protocol/stages.hpp"
 #include "veridem/protocol/starting_point.hpp"
@@ -11,18 +12,20 @@
 namespace veridem {
 
 template <class T> Snapshot<double> to_double(const Snapshot<T>& s) {
-  auto d = [](const auto& x) { return static_cast<double>(x); };
-  return {d(s.time), s.strain.template cast<double>(), s.edges.template cast<double>(), d(s.volume_fraction),
-          s.stress.template cast<double>(), s.fabric.template cast<double>(), d(s.pressure), d(s.stress_dev),
-          d(s.stress_dev_signed), d(s.fabric_v), d(s.fabric_dev), d(s.fabric_dev_signed), d(s.strain_v),
-          d(s.strain_dev), d(s.coordination), d(s.coordination_nonrattler), d(s.rattler_fraction),
-          d(s.kinetic_energy), d(s.elastic_energy), d(s.dissipation_rate), d(s.inertial_number), s.contacts};
+  Snapshot<double> d;
+  auto assign = [](auto& to, const auto& from) {
+    if constexpr (requires { from.template cast<double>(); }) to = from.template cast<double>();
+    else to = static_cast<std::remove_reference_t<decltype(to)>>(from);
+  };
+  for_each_snapshot_field([&](const SnapshotField&, auto get) { assign(get(d), get(s)); });
+  return d;
 }
 
 template <class M, class T> RunSummary run_model(const Scene& scene, const RunOptions& options) {
-  Start<T> start = starting_point<T>(scene);
+  const auto params = model_params<M, T>(scene);
+  Start<T> start = starting_point<M, T>(scene, params);
   const T dt = start.dt, k_star = start.k_star;
-  Simulation<M, T> sim(std::move(start.system), model_params<M, T>(scene), dt);
+  Simulation<M, T> sim(std::move(start.system), params, dt);
   Progress progress(options.progress);
   const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
                                 {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),

@@ -7,9 +7,10 @@
 //              (done before the first force evaluation), then `duration` s
 //   compress   isotropic strain rate to reach `volume_fraction` exactly
 //              (to round-off): compression or decompression
-//   relax      fixed box until in equilibrium, checked every sample, or
+//   relax      fixed box until in equilibrium, checked every `check_every`
+//              steps (default 1000; independent of the output sampling), or
 //              `max_duration`: with `unbalanced_force` = tau by the criterion
-//              of protocol/relax_to_equilibrium.hpp, else until
+//              of relax/relax_to_equilibrium.hpp, else until
 //              E_kin <= kinetic_to_elastic * E_el (default 1e-8)
 //   shear      volume-conserving pure shear, rate tensor strain_rate*(1,0,-1),
 //              until eps_dev (eq. 1) grew by `deviatoric_strain`; with
@@ -19,37 +20,17 @@
 #pragma once
 
 #include "veridem/moduli/linear_response.hpp"
-#include "veridem/moduli/probe.hpp"
-#include "veridem/observables/snapshot.hpp"
 #include "veridem/protocol/progress.hpp"
 #include "veridem/protocol/stage_schedule.hpp"
+#include "veridem/records/stage_record.hpp"
 #include "veridem/scene/scene.hpp"
 
 #include <cmath>
+#include <variant>
 #include <string>
 #include <vector>
 
 namespace veridem {
-
-// One probe along a shear path: where, the relaxed state it started from,
-// what the strain steps measured, and the Hessian route's tangent moduli of
-// the same relaxed state (NaN, with the reason, where it has no rigid network).
-template <class T> struct ProbeRecord {
-  T strain_dev;            // eps_dev (eq. 1) of the path when the probe was taken
-  Snapshot<T> base;        // observables of the relaxed base state
-  ProbeResult<T> result;
-  Moduli<T> hessian;
-  std::string hessian_error;  // empty when the Hessian route succeeded
-};
-
-template <class T> struct StageRecord {
-  std::string name;                 // "1_compress", ...
-  std::vector<Snapshot<T>> series;  // sampled every output.sample_every steps, plus first and last
-  System<T> final_state;
-  std::size_t steps = 0;
-  std::string outcome;              // how the stage ended, in words
-  std::vector<ProbeRecord<T>> probes;  // shear stages with probe_every
-};
 
 template <class Model, class T> class StageRunner {
  public:
@@ -59,26 +40,27 @@ template <class Model, class T> class StageRunner {
   StageRecord<T> run(const Stage& stage, std::size_t index) {
     StageRecord<T> record;
     record.name = std::to_string(index) + "_" + stage.label;
-    switch (stage.kind) {
-      case StageKind::randomise:
-      case StageKind::run: fixed_box(record, stage.at("duration").as<T>()); break;
-      case StageKind::compress: compress(record, stage.at("volume_fraction").as<T>(), stage.at("strain_rate").as<T>()); break;
-      case StageKind::relax: relax(record, stage); break;
-      case StageKind::shear:
-        shear(record, stage.at("strain_rate").as<T>(), stage.at("deviatoric_strain").as<T>(),
-              stage.has("probe_every") ? stage.at("probe_every").as<T>() : T(0));
-        break;
-    }
+    std::visit([&](const auto& spec) { run_stage(record, spec); }, stage.spec);
     record.final_state = sim_.system();
     return record;
   }
 
  private:
-  // Integrates `steps` steps at the given strain rate, sampling; `done`
-  // (called at each sample) may end the stage early; `before_step(step)`
-  // runs before each step and once after the last.
+  // Integrates `steps` steps at the given strain rate, sampling every
+  // sample_every steps and at the last; `before_step(step)` runs before each
+  // step and once after the last.
+  template <class BeforeStep>
+  void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, BeforeStep&& before_step) {
+    integrate_until(record, steps, rate, 0, [] { return false; }, std::forward<BeforeStep>(before_step));
+  }
+  void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate) {
+    integrate(record, steps, rate, [](std::size_t) {});
+  }
+  // The same, and every `check_every` steps `done()` may end the stage early
+  // (its last state is then sampled too).
   template <class Done, class BeforeStep>
-  void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, Done&& done, BeforeStep&& before_step) {
+  void integrate_until(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, std::size_t check_every,
+                       Done&& done, BeforeStep&& before_step) {
     progress_.begin_stage(record.name, steps);
     sim_.set_strain_rate(rate);
     record.series.push_back(snapshot(sim_));
@@ -90,44 +72,52 @@ template <class Model, class T> class StageRunner {
       ++step;
       if (step == steps) before_step(step);
       progress_.update(step, double(sim_.system().time));
-      if (step % sample_every_ == 0 || step == steps) {
-        record.series.push_back(snapshot(sim_));
-        finished = done(record.series.back());
+      const bool sampled = step % sample_every_ == 0 || step == steps;
+      if (sampled) record.series.push_back(snapshot(sim_));
+      if (check_every != 0 && (step % check_every == 0 || step == steps)) {
+        finished = done();
+        if (finished && !sampled) record.series.push_back(snapshot(sim_));
       }
     }
     sim_.set_strain_rate(Vec3<T>::Zero());
     record.steps = step;
     progress_.end_stage();
   }
-  template <class Done> void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, Done&& done) {
-    integrate(record, steps, rate, std::forward<Done>(done), [](std::size_t) {});
-  }
+
+  void run_stage(StageRecord<T>& record, const RandomiseStage& stage) { fixed_box(record, stage.duration.as<T>()); }
+  void run_stage(StageRecord<T>& record, const RunStage& stage) { fixed_box(record, stage.duration.as<T>()); }
 
   void fixed_box(StageRecord<T>& record, const T& duration) {
-    integrate(record, fixed_box_schedule(duration, sim_.dt()).steps, Vec3<T>::Zero(), [](const Snapshot<T>&) { return false; });
+    integrate(record, fixed_box_schedule(duration, sim_.dt()).steps, Vec3<T>::Zero());
     record.outcome = "ran " + std::to_string(record.steps) + " steps";
   }
 
   // Isotropic, to the target volume fraction exactly (protocol/stage_schedule.hpp).
-  void compress(StageRecord<T>& record, const T& target, const T& rate) {
-    const StageSchedule<T> plan = compress_schedule(snapshot(sim_).volume_fraction, target, rate, sim_.dt());
-    integrate(record, plan.steps, plan.strain_rate, [](const Snapshot<T>&) { return false; });
+  void run_stage(StageRecord<T>& record, const CompressStage& stage) {
+    const StageSchedule<T> plan =
+        compress_schedule(snapshot(sim_).volume_fraction, stage.volume_fraction.as<T>(), stage.strain_rate.as<T>(), sim_.dt());
+    integrate(record, plan.steps, plan.strain_rate);
     record.outcome = "volume fraction " + to_decimal(record.series.back().volume_fraction);
   }
 
-  void relax(StageRecord<T>& record, const Stage& stage) {
-    const std::size_t steps = fixed_box_schedule(stage.at("max_duration").as<T>(), sim_.dt()).steps;
+  void run_stage(StageRecord<T>& record, const RelaxStage& stage) {
+    const std::size_t steps = fixed_box_schedule(stage.max_duration.as<T>(), sim_.dt()).steps;
     bool relaxed = false;
     std::string criterion;
-    if (stage.has("unbalanced_force")) {
-      const T tau = stage.at("unbalanced_force").as<T>();
+    auto until = [&](auto&& in_equilibrium_now) {
+      integrate_until(record, steps, Vec3<T>::Zero(), stage.check_every, [&] { return relaxed = in_equilibrium_now(); },
+                      [](std::size_t) {});
+    };
+    if (stage.unbalanced_force) {
+      const T tau = stage.unbalanced_force->as<T>();
       criterion = "unbalanced force <= " + to_decimal(tau) + " and E_kin <= tau^2 E_el";
-      integrate(record, steps, Vec3<T>::Zero(), [&](const Snapshot<T>&) { return relaxed = in_equilibrium(force_balance(sim_), tau); });
+      until([&] { return in_equilibrium(force_balance(sim_), tau); });
     } else {
-      const T ratio = stage.has("kinetic_to_elastic") ? stage.at("kinetic_to_elastic").as<T>() : T(1) / 100000000;
+      const T ratio = stage.kinetic_to_elastic ? stage.kinetic_to_elastic->as<T>() : T(1) / 100000000;
       criterion = "E_kin <= " + to_decimal(ratio) + " E_el";
-      integrate(record, steps, Vec3<T>::Zero(), [&](const Snapshot<T>& s) {
-        return relaxed = s.elastic_energy > 0 && s.kinetic_energy <= ratio * s.elastic_energy;
+      until([&] {
+        const Snapshot<T> s = snapshot(sim_);
+        return s.elastic_energy > 0 && s.kinetic_energy <= ratio * s.elastic_energy;
       });
     }
     record.outcome = (relaxed ? "relaxed: " : "max_duration reached before ") + criterion;
@@ -136,6 +126,11 @@ template <class Model, class T> class StageRunner {
   // Pure shear E_dot = rate (1, 0, -1) (protocol/stage_schedule.hpp): eps_dev
   // grows by deviatoric/steps per step; probe k is taken before the step at
   // which k * probe_every is reached (rounded to the nearest step).
+  void run_stage(StageRecord<T>& record, const ShearStage& stage) {
+    shear(record, stage.strain_rate.as<T>(), stage.deviatoric_strain.as<T>(),
+          stage.probe_every ? stage.probe_every->as<T>() : T(0));
+  }
+
   void shear(StageRecord<T>& record, const T& rate, const T& deviatoric, const T& probe_every) {
     using std::round;
     const StageSchedule<T> plan = shear_schedule(rate, deviatoric, sim_.dt());
@@ -151,7 +146,7 @@ template <class Model, class T> class StageRunner {
         ++next;
       }
     };
-    integrate(record, steps, plan.strain_rate, [](const Snapshot<T>&) { return false; }, maybe_probe);
+    integrate(record, steps, plan.strain_rate, maybe_probe);
     record.outcome = "eps_dev " + to_decimal(record.series.back().strain_dev);
     if (!record.probes.empty()) record.outcome += ", " + std::to_string(record.probes.size()) + " probes";
   }

@@ -1,6 +1,8 @@
 // TOML -> validated Scene.  Every error names the key and its line.
 #include "veridem/contact/law_registry.hpp"
-#include "veridem/contact/pair_timescales.hpp"
+#include "veridem/contact/time_step.hpp"
+#include "veridem/space/particles.hpp"
+#include "veridem/scene/model_params.hpp"
 #include "veridem/scene/nearest_name.hpp"
 #include "veridem/scene/scene.hpp"
 
@@ -108,39 +110,90 @@ constexpr std::string_view top_keys[] = {"seed",      "precision", "start",  "pa
                                          "effects",   "time_step", "probes", "stages",    "output"};
 constexpr std::string_view start_keys[] = {"file", "stage", "golden", "case"};
 constexpr std::string_view probe_keys[] = {"amplitude", "unbalanced_force", "max_duration", "relaxation"};
-constexpr std::string_view relaxation_methods[] = {"damped", "fire"};  // protocol/relax_to_equilibrium.hpp
+constexpr std::string_view relaxation_methods[] = {"damped", "fire"};  // relax/relax_to_equilibrium.hpp
 constexpr std::string_view particle_keys[] = {"count", "density", "radius", "list"};
 constexpr std::string_view radius_keys[] = {"distribution", "mean", "width_ratio"};
 constexpr std::string_view listed_particle_keys[] = {"position", "velocity", "radius"};
 constexpr std::string_view box_keys[] = {"volume_fraction", "edges"};
 constexpr std::string_view time_step_keys[] = {"seconds", "tc_divisor"};
 constexpr std::string_view output_keys[] = {"file", "sample_every"};
-constexpr std::string_view stage_types[] = {"randomise", "compress", "relax", "shear", "run"};
+void nonzero(const Reader& r, const Number& n, const std::string& key) { require(r, n, n.value != 0, key, "must not be 0"); }
 
-// Each stage's keys: name, required?, check.
-struct StageKey {
+std::size_t positive_count(const Reader& r, const toml::node& n, const std::string& key) {
+  const auto v = n.value<std::int64_t>();
+  if (!n.is_integer() || !v || *v < 1) r.fail(n, "'" + key + "' must be an integer >= 1");
+  return static_cast<std::size_t>(*v);
+}
+
+// A stage type's schema: its keys, whether each is required, its check, and
+// where it goes in the stage's struct (scene/scene.hpp).
+template <class S> struct StageKey {
   std::string_view name;
   bool required;
   void (*check)(const Reader&, const Number&, const std::string&);
+  void (*set)(S&, const Number&);
 };
-void nonzero(const Reader& r, const Number& n, const std::string& key) { require(r, n, n.value != 0, key, "must not be 0"); }
+template <class S> struct StageSchema;
+template <> struct StageSchema<RandomiseStage> {
+  static constexpr std::string_view type = "randomise";
+  static constexpr StageKey<RandomiseStage> keys[] = {
+      {"speed", true, positive, [](RandomiseStage& s, const Number& n) { s.speed = n; }},
+      {"duration", true, positive, [](RandomiseStage& s, const Number& n) { s.duration = n; }}};
+};
+template <> struct StageSchema<CompressStage> {
+  static constexpr std::string_view type = "compress";
+  static constexpr StageKey<CompressStage> keys[] = {
+      {"volume_fraction", true, fraction, [](CompressStage& s, const Number& n) { s.volume_fraction = n; }},
+      {"strain_rate", true, positive, [](CompressStage& s, const Number& n) { s.strain_rate = n; }}};
+};
+template <> struct StageSchema<RelaxStage> {
+  static constexpr std::string_view type = "relax";
+  static constexpr StageKey<RelaxStage> keys[] = {
+      {"max_duration", true, positive, [](RelaxStage& s, const Number& n) { s.max_duration = n; }},
+      {"kinetic_to_elastic", false, positive, [](RelaxStage& s, const Number& n) { s.kinetic_to_elastic = n; }},
+      {"unbalanced_force", false, positive, [](RelaxStage& s, const Number& n) { s.unbalanced_force = n; }}};
+  static constexpr std::string_view count_key = "check_every";  // an integer, read apart
+};
+template <> struct StageSchema<ShearStage> {
+  static constexpr std::string_view type = "shear";
+  static constexpr StageKey<ShearStage> keys[] = {
+      {"strain_rate", true, nonzero, [](ShearStage& s, const Number& n) { s.strain_rate = n; }},
+      {"deviatoric_strain", true, positive, [](ShearStage& s, const Number& n) { s.deviatoric_strain = n; }},
+      {"probe_every", false, positive, [](ShearStage& s, const Number& n) { s.probe_every = n; }}};
+};
+template <> struct StageSchema<RunStage> {
+  static constexpr std::string_view type = "run";
+  static constexpr StageKey<RunStage> keys[] = {
+      {"duration", true, positive, [](RunStage& s, const Number& n) { s.duration = n; }}};
+};
 
-const std::vector<StageKey>& stage_keys(StageKind kind) {
-  static const std::vector<StageKey> randomise{{"speed", true, positive}, {"duration", true, positive}};
-  static const std::vector<StageKey> compress{{"volume_fraction", true, fraction}, {"strain_rate", true, positive}};
-  static const std::vector<StageKey> relax{
-      {"max_duration", true, positive}, {"kinetic_to_elastic", false, positive}, {"unbalanced_force", false, positive}};
-  static const std::vector<StageKey> shear{
-      {"strain_rate", true, nonzero}, {"deviatoric_strain", true, positive}, {"probe_every", false, positive}};
-  static const std::vector<StageKey> run{{"duration", true, positive}};
-  switch (kind) {
-    case StageKind::randomise: return randomise;
-    case StageKind::compress: return compress;
-    case StageKind::relax: return relax;
-    case StageKind::shear: return shear;
-    case StageKind::run: return run;
+// The stage types in the order of StageSpec's alternatives.
+constexpr std::string_view stage_types[] = {StageSchema<RandomiseStage>::type, StageSchema<CompressStage>::type,
+                                            StageSchema<RelaxStage>::type, StageSchema<ShearStage>::type,
+                                            StageSchema<RunStage>::type};
+
+template <class S> S read_stage(const Reader& r, const toml::table& t, const toml::node& entry) {
+  using Schema = StageSchema<S>;
+  const std::string label(Schema::type);
+  std::vector<std::string_view> allowed{"type"};
+  for (const auto& k : Schema::keys) allowed.push_back(k.name);
+  if constexpr (requires { Schema::count_key; }) allowed.push_back(Schema::count_key);
+  r.only_keys(t, "a '" + label + "' stage", allowed);
+  S stage{};
+  for (const auto& k : Schema::keys) {
+    const toml::node* v = t.get(k.name);
+    if (!v) {
+      if (k.required) r.fail(entry, "missing key '" + std::string(k.name) + "' in a '" + label + "' stage");
+      continue;
+    }
+    const Number n = r.number(*v, std::string(k.name));
+    k.check(r, n, std::string(k.name));
+    k.set(stage, n);
   }
-  __builtin_unreachable();
+  if constexpr (requires { Schema::count_key; })
+    if (const toml::node* v = t.get(Schema::count_key))
+      stage.check_every = positive_count(r, *v, std::string(Schema::count_key));
+  return stage;
 }
 
 std::array<Number, 3> triple(const Reader& r, const toml::node& node, const std::string& key) {
@@ -208,6 +261,40 @@ void read_box(const Reader& r, const toml::table& t, const SourcePlace& at, Scen
   }
 }
 
+// The bound a parameter's declaration asks for (contact/effect.hpp).
+void check_bound(const Reader& r, const Number& n, const ParameterSpec& spec) {
+  const std::string key(spec.name);
+  if (spec.bound == Bound::positive) positive(r, n, key);
+  else non_negative(r, n, key);
+}
+
+// One [effects.<name>] table, read by the declaration of the effect of that
+// name in the effect list (contact/effect_list.hpp); false if no effect has it.
+bool read_listed_effect(const Reader& r, const std::string& name, const toml::node& value, Scene& scene) {
+  bool known = false;
+  [&]<class... Listed>(TypeList<Listed...>) {
+    auto read = [&]<class Effect>() {
+      if (known || name != Effect::name) return;
+      known = true;
+      const toml::table& params = r.table(value, name);
+      const std::string where = "[effects." + name + "]";
+      std::array<std::string_view, Effect::parameters.size()> allowed;
+      std::transform(Effect::parameters.begin(), Effect::parameters.end(), allowed.begin(),
+                     [](const ParameterSpec& p) { return p.name; });
+      r.only_keys(params, where, allowed);
+      EffectSpec spec{name, {}};
+      for (const ParameterSpec& p : Effect::parameters) {
+        const Number n = r.required_number(params, std::string(p.name), where, r.place(value));
+        check_bound(r, n, p);
+        spec.parameters[std::string(p.name)] = n;
+      }
+      scene.effects.push_back(spec);
+    };
+    (read.template operator()<Listed>(), ...);
+  }(Effects{});
+  return known;
+}
+
 void read_effects(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
   for (const auto& [key, value] : t) {
     const std::string name(key.str());
@@ -217,21 +304,7 @@ void read_effects(const Reader& r, const toml::table& t, const SourcePlace& at, 
         r.fail(value, "'contact_end' must be \"overlap\" or \"force\"");
       continue;
     }
-    auto registered = [&]<class Effect>() {
-      if (name != Effect::name) return false;
-      const toml::table& params = r.table(value, name);
-      r.only_keys(params, "[effects." + name + "]", Effect::parameter_names);
-      EffectSpec spec{name, {}};
-      for (std::string_view pname : Effect::parameter_names)
-        spec.parameters[std::string(pname)] =
-            r.required_number(params, std::string(pname), "[effects." + name + "]", r.place(value));
-      scene.effects.push_back(spec);
-      return true;
-    };
-    const bool known = registered.template operator()<LinearSpring>() ||
-                       registered.template operator()<NormalDashpot>() ||
-                       registered.template operator()<BackgroundDissipation>();
-    if (!known) {
+    if (!read_listed_effect(r, name, value, scene)) {
       std::vector<std::string_view> names(effect_names.begin(), effect_names.end());
       names.push_back("contact_end");
       std::string message = "unknown effect '" + name + "'";
@@ -240,10 +313,6 @@ void read_effects(const Reader& r, const toml::table& t, const SourcePlace& at, 
       r.fail(value, message);
     }
   }
-  if (const EffectSpec* s = scene.effect("linear_spring")) positive(r, s->parameters.at("k"), "k");
-  if (const EffectSpec* d = scene.effect("normal_dashpot")) non_negative(r, d->parameters.at("gamma"), "gamma");
-  if (const EffectSpec* b = scene.effect("background_dissipation"))
-    non_negative(r, b->parameters.at("gamma_b"), "gamma_b");
   std::vector<std::string> names;
   for (const auto& e : scene.effects) names.push_back(e.name);
   const ModelChoice choice = select_model(names, scene.contact_end);
@@ -258,9 +327,7 @@ void read_stages(const Reader& r, const toml::node& node, Scene& scene) {
     const toml::table& t = *entry.as_table();
     const toml::node* type = t.get("type");
     if (!type) r.fail(entry, "a [[stages]] table needs 'type' (randomise, compress, relax, shear or run)");
-    Stage stage;
-    stage.label = r.string(*type, "type");
-    stage.where = r.place(entry);
+    Stage stage{RunStage{}, r.string(*type, "type"), r.place(entry)};
     const auto found = std::find(std::begin(stage_types), std::end(stage_types), stage.label);
     if (found == std::end(stage_types)) {
       std::string message = "unknown stage type '" + stage.label + "'";
@@ -268,63 +335,61 @@ void read_stages(const Reader& r, const toml::node& node, Scene& scene) {
       if (!near.empty()) message += "; did you mean '" + near + "'?";
       r.fail(*type, message);
     }
-    stage.kind = static_cast<StageKind>(found - std::begin(stage_types));
-    std::vector<std::string_view> allowed{"type"};
-    for (const StageKey& k : stage_keys(stage.kind)) allowed.push_back(k.name);
-    r.only_keys(t, "a '" + stage.label + "' stage", allowed);
-    for (const StageKey& k : stage_keys(stage.kind)) {
-      const toml::node* v = t.get(k.name);
-      if (!v) {
-        if (k.required) r.fail(entry, "missing key '" + std::string(k.name) + "' in a '" + stage.label + "' stage");
-        continue;
-      }
-      const Number n = r.number(*v, std::string(k.name));
-      k.check(r, n, std::string(k.name));
-      stage.values[std::string(k.name)] = n;
-    }
+    const std::size_t index = static_cast<std::size_t>(found - std::begin(stage_types));
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      ((index == I ? (stage.spec = read_stage<std::variant_alternative_t<I, StageSpec>>(r, t, entry), true) : false) || ...);
+    }(std::make_index_sequence<std::variant_size_v<StageSpec>>{});
     scene.stages.push_back(stage);
   }
 }
 
-// The smallest pair sets the time scale: the largest omega0 and, with a
-// dashpot, the shortest contact.
+// The lightest pair sets the time scale (contact/time_step.hpp): checked here
+// in double when the particles are in the scene, else when the run starts.
 void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
   r.only_keys(t, "[time_step]", time_step_keys);
   const toml::node* seconds = t.get("seconds");
   const toml::node* divisor = t.get("tc_divisor");
   if (!seconds == !divisor) r.fail(at, "[time_step] needs exactly one of 'seconds' or 'tc_divisor' (dt = t_c / tc_divisor)");
-  const bool particles_known = !scene.start;  // with [start] they are in the state file: checked when the run starts
-  double r_min = std::numeric_limits<double>::infinity();
-  if (scene.particles.radius) {
-    const double mean = scene.particles.radius->mean.value, w = scene.particles.radius->width_ratio.value;
-    r_min = 2 * mean / (1 + w);
-  }
-  for (const auto& p : scene.particles.list) r_min = std::min(r_min, p.radius.value);
-  const double m_min = 4.0 / 3.0 * pi<double>() * r_min * r_min * r_min * scene.particles.density.value;
-  const double m_red = m_min / 2;
-  const double k = scene.effect("linear_spring")->parameters.at("k").value;
-  const EffectSpec* dashpot = scene.effect("normal_dashpot");
-  const double gamma = dashpot ? dashpot->parameters.at("gamma").value : 0.0;
-  const double limit = verlet_stability_limit(m_red, k);
-  double dt = 0;
+  std::optional<double> dt_seconds, tc_divisor;
   if (seconds) {
     scene.time_step.seconds = r.number(*seconds, "seconds");
     positive(r, *scene.time_step.seconds, "seconds");
-    dt = scene.time_step.seconds->value;
+    dt_seconds = scene.time_step.seconds->value;
   } else {
     scene.time_step.tc_divisor = r.number(*divisor, "tc_divisor");
     positive(r, *scene.time_step.tc_divisor, "tc_divisor");
-    const double t_c = contact_duration(m_red, k, gamma);
-    if (particles_known && std::isnan(t_c))
-      r.fail(*divisor, "'tc_divisor': the smallest pair is over-damped, so it has no contact time; give 'seconds'");
-    dt = t_c / scene.time_step.tc_divisor->value;
+    tc_divisor = scene.time_step.tc_divisor->value;
   }
-  if (particles_known && !(dt < limit)) {
+  const SourcePlace where = seconds ? r.place(*seconds) : r.place(*divisor);
+  if (scene.start) {  // the particles are in the state file: checked when the run starts
+    if (divisor) with_model(scene.model_index, [&]<class M>() {
+        if (!M::contact_law::template constant_stiffness<double>(model_params<M, double>(scene).contact))
+          r.fail(where, "'tc_divisor': " + std::string(M::contact_law::spring::name) +
+                            " has no overlap-independent contact time; give 'seconds'");
+      });
+    return;
+  }
+  double r_min = std::numeric_limits<double>::infinity();
+  if (scene.particles.radius) r_min = scene.particles.radius->r_min<double>();
+  for (const auto& p : scene.particles.list) r_min = std::min(r_min, p.radius.value);
+  const double m_min = sphere_volume(r_min) * scene.particles.density.value;
+  with_model(scene.model_index, [&]<class M>() {
+    const TimeStep<double> step = resolve_time_step<typename M::contact_law>(dt_seconds, tc_divisor, m_min,
+                                                                             model_params<M, double>(scene).contact);
     std::ostringstream m;
-    m << "the time step " << dt << " s exceeds the stability limit 2/omega0 = " << limit
-      << " s of the stiffest pair (two spheres of radius " << r_min << " m)";
-    r.fail(seconds ? r.place(*seconds) : r.place(*divisor), m.str());
-  }
+    switch (step.problem) {
+      case TimeStepProblem::none: return;
+      case TimeStepProblem::no_constant_stiffness:
+        r.fail(where, "'tc_divisor': " + std::string(M::contact_law::spring::name) +
+                          " has no overlap-independent contact time; give 'seconds'");
+      case TimeStepProblem::overdamped:
+        r.fail(where, "'tc_divisor': the smallest pair is over-damped, so it has no contact time; give 'seconds'");
+      case TimeStepProblem::unstable:
+        m << "the time step " << step.dt << " s exceeds the stability limit 2/omega0 = " << *step.stability_limit
+          << " s of the stiffest pair (two spheres of radius " << r_min << " m)";
+        r.fail(where, m.str());
+    }
+  });
 }
 
 void read_start(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
@@ -376,9 +441,7 @@ void read_output(const Reader& r, const toml::table& t, Scene& scene) {
   r.only_keys(t, "[output]", output_keys);
   if (const toml::node* f = t.get("file")) scene.output.file = r.string(*f, "file");
   if (const toml::node* n = t.get("sample_every")) {
-    const auto v = n->value<std::int64_t>();
-    if (!n->is_integer() || !v || *v < 1) r.fail(*n, "'sample_every' must be an integer >= 1");
-    scene.output.sample_every = static_cast<std::size_t>(*v);
+    scene.output.sample_every = positive_count(r, *n, "sample_every");
   }
 }
 
@@ -446,11 +509,11 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   if (const toml::node* out = root.get("output")) read_output(r, r.table(*out, "output"), scene);
   if (scene.start) {
     for (const Stage& st : scene.stages)
-      if (st.kind == StageKind::randomise) r.fail(st.where, "a scene with [start] cannot randomise: it continues a saved state");
+      if (st.as<RandomiseStage>()) r.fail(st.where, "a scene with [start] cannot randomise: it continues a saved state");
     return scene;
   }
   const bool placed = !scene.particles.list.empty();
-  const bool randomised = scene.stages.front().kind == StageKind::randomise;
+  const bool randomised = scene.stages.front().as<RandomiseStage>() != nullptr;
   if (!placed && !randomised)
     r.fail(scene.stages.front().where, "particles given by 'count' need a first stage of type 'randomise' to place them");
   if (placed && !scene.box.edges)

@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace veridem {
@@ -39,6 +40,8 @@ struct Number {
 struct RadiusDistribution {
   Number mean;         // <r> [m]
   Number width_ratio;  // w = r_max / r_min >= 1; radii uniform in [r_min, r_max]
+  // r_min = 2 <r> / (1 + w), so that the mean of [r_min, w r_min] is <r>.
+  template <class T> T r_min() const { return 2 * mean.as<T>() / (1 + width_ratio.as<T>()); }
 };
 
 struct ExplicitParticle {
@@ -71,15 +74,37 @@ struct TimeStepSpec {
   std::optional<Number> tc_divisor;  // dt = t_c(smallest pair) / tc_divisor
 };
 
-enum class StageKind { randomise, compress, relax, shear, run };
+// The stages (docs/scenes.md, "Stages"): one type each, parsed and checked
+// once by scene/load_scene.cpp, run by protocol/stages.hpp.
+struct RandomiseStage {
+  Number speed;     // velocity components uniform in [-speed, speed] [m/s]
+  Number duration;  // [s] in a fixed box
+};
+struct CompressStage {
+  Number volume_fraction;  // the target
+  Number strain_rate;      // > 0 [1/s]
+};
+struct RelaxStage {
+  Number max_duration;                      // [s]
+  std::optional<Number> unbalanced_force;   // tau (relax/relax_to_equilibrium.hpp); or else ...
+  std::optional<Number> kinetic_to_elastic;  // ... E_kin <= this * E_el (default 1e-8)
+  std::size_t check_every = 1000;           // steps between equilibrium checks (not tied to output)
+};
+struct ShearStage {
+  Number strain_rate;                 // != 0 [1/s]; E_dot = strain_rate (1, 0, -1)
+  Number deviatoric_strain;           // > 0, the growth of eps_dev
+  std::optional<Number> probe_every;  // probe the moduli every this much eps_dev
+};
+struct RunStage {
+  Number duration;  // [s] in a fixed box
+};
+using StageSpec = std::variant<RandomiseStage, CompressStage, RelaxStage, ShearStage, RunStage>;
 
 struct Stage {
-  StageKind kind;
+  StageSpec spec;
   std::string label;  // "randomise", ... as written
   SourcePlace where;
-  std::map<std::string, Number> values;  // the stage's keys (docs/scenes.md)
-  const Number& at(const std::string& key) const { return values.at(key); }
-  bool has(const std::string& key) const { return values.count(key) != 0; }
+  template <class S> const S* as() const { return std::get_if<S>(&spec); }
 };
 
 // A scene may start from a state instead of [particles] and [box]: the
@@ -100,7 +125,7 @@ struct ProbeSpec {
   Number amplitude{"1e-6", 1e-6, {}};         // e, compression positive
   Number unbalanced_force{"1e-9", 1e-9, {}};  // relaxation criterion tau
   Number max_duration{"0.01", 0.01, {}};      // [s] per relaxation
-  std::string relaxation = "damped";          // "damped" or "fire" (protocol/relax_to_equilibrium.hpp)
+  std::string relaxation = "damped";          // "damped" or "fire" (relax/relax_to_equilibrium.hpp)
 };
 
 struct OutputSpec {

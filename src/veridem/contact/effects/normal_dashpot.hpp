@@ -5,17 +5,18 @@
 // separation.  Power dissipated: gamma (d delta/dt)^2 >= 0.
 #pragma once
 
+#include "veridem/contact/effect.hpp"
 #include "veridem/contact/pair_geometry.hpp"
-
-#include <array>
-#include <string_view>
 
 namespace veridem {
 
 struct NormalDashpot {
   static constexpr std::string_view name = "normal_dashpot";
-  static constexpr std::array<std::string_view, 1> parameter_names{"gamma"};
+  static constexpr EffectRole role = EffectRole::damper;
+  static constexpr std::array<ParameterSpec, 1> parameters{
+      {{"gamma", "kg/s", "damping coefficient of the normal relative velocity", Bound::non_negative}}};
   static constexpr bool reads_overlap_rate = true;
+  static constexpr bool reads_reduced_radius = false;
 
   template <class T> struct Params {
     T gamma;
@@ -24,6 +25,8 @@ struct NormalDashpot {
   template <class T> static T normal_force(const PairGeometry<T>& g, const Params<T>& p) {
     return p.gamma * g.overlap_rate;
   }
+
+  template <class T> static T damping_coefficient(const Params<T>& p) { return p.gamma; }
 };
 
 }  // namespace veridem

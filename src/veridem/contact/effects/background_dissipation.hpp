@@ -4,16 +4,16 @@
 // affine flow of the box is not damped.  Power dissipated: gamma_b |v_i|^2.
 #pragma once
 
+#include "veridem/contact/effect.hpp"
 #include "veridem/linalg.hpp"
-
-#include <array>
-#include <string_view>
 
 namespace veridem {
 
 struct BackgroundDissipation {
   static constexpr std::string_view name = "background_dissipation";
-  static constexpr std::array<std::string_view, 1> parameter_names{"gamma_b"};
+  static constexpr EffectRole role = EffectRole::body;
+  static constexpr std::array<ParameterSpec, 1> parameters{
+      {{"gamma_b", "kg/s", "drag on each particle's peculiar velocity", Bound::non_negative}}};
 
   template <class T> struct Params {
     T gamma_b;

@@ -2,7 +2,7 @@
 // (docs/model.md, "Relaxation"):
 //   damped  the scene's own damped dynamics (the static state does not
 //           depend on the damping, only the time to reach it does);
-//   fire    FIRE, a static solver (protocol/fire.hpp): the same forces,
+//   fire    FIRE, a static solver (relax/fire.hpp): the same forces,
 //           steered downhill with an adaptive step.
 // Both stop at the same criterion, so they reach the same static state to
 // within it.  max_duration counts steps of the scene's dt in both (a FIRE
@@ -17,7 +17,7 @@
 #pragma once
 
 #include "veridem/observables/force_balance.hpp"
-#include "veridem/protocol/fire.hpp"
+#include "veridem/relax/fire.hpp"
 
 #include <cmath>
 #include <cstddef>
