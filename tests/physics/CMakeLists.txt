@@ -6,8 +6,9 @@ add_executable(physics_tests
   test_stress.cpp
   test_invariance.cpp
   test_fabric.cpp
-  test_cluster_rotation.cpp)
+  test_cluster_rotation.cpp
+  test_hertz.cpp)
 target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(physics_tests PRIVATE veridem_core rapidcheck_gtest rapidcheck GTest::gtest_main)
+target_link_libraries(physics_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
 gtest_discover_tests(physics_tests PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100"
                      DISCOVERY_TIMEOUT 60)

@@ -6,11 +6,12 @@
 #pragma once
 
 #include "veridem/contact/effects/background_dissipation.hpp"
+#include "veridem/contact/effects/hertz_spring.hpp"
 #include "veridem/contact/effects/linear_spring.hpp"
 #include "veridem/contact/effects/normal_dashpot.hpp"
 
 namespace veridem {
 
-using Effects = TypeList<LinearSpring, NormalDashpot, BackgroundDissipation>;
+using Effects = TypeList<LinearSpring, HertzSpring, NormalDashpot, BackgroundDissipation>;
 
 }  // namespace veridem
