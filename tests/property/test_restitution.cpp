@@ -4,30 +4,16 @@
 // end, in every precision.
 //
 // What is asserted (docs/verification.md, "Restitution"): at N = 200 and
-// at N = 1600 (dt = t_c / N) the errors stay below an a-priori bound that
-// shrinks with dt:
-//   |e/e_exact - 1| <= B_jump + B_lag + B_spring + F_T,   |t_c/t_c_exact - 1| <= 2/N + F_T
-// - B_jump = gamma dt / m_red (1 + 1/e): the dashpot force jumps on when
-//   the contact starts and off when it ends, inside a step; at each jump at
-//   most one step's dashpot impulse gamma u dt lands on the wrong side
-//   (u = approach speed at the start, e u at the end), relative to the
-//   outgoing relative momentum m_red e u;
-// - B_lag = gamma_b dt / m_light: the background force sees the half-step
-//   velocity, a lag of dt/2 in a velocity that relaxes at rate gamma_b/m;
-// - B_spring = (pi/N)^2 = (omega0 dt)^2: the second-order phase error of the
-//   Verlet oscillator;
-// - 2/N for t_c: the two crossing times are interpolated linearly across a
-//   step in which the force has a kink, each to within dt;
-// - F_T, the round-off floor: an overlap delta is the difference of
-//   positions of size x = 2 (r1 + r2), so each force carries a relative
-//   error eps_T x / delta_max; over the N steps of a contact these add like a
-//   random walk: F_T = sqrt(N) eps_T x / delta_max.
-// The bound is first order in dt, so a bug that breaks convergence, or any
-// O(1) error, fails it; the paper's pair is checked much more tightly below.
+// at N = 1600 (dt = t_c / N) the errors stay below the a-priori bounds of
+// restitution_bound.hpp, which shrink with dt.  The oracle is given the
+// problem as documented (reference/collision_inputs.hpp: masses from the
+// radii and rho, the zero-momentum frame, the gap), never the simulator's
+// masses or initial state.  The bound is first order in dt, so a bug that
+// breaks convergence, or any O(1) error, fails it; the paper's pair is
+// checked much more tightly below.
+#include "property/restitution_bound.hpp"
 #include "reference/collision_closed_form.hpp"
-#include "reference/two_body_collision.hpp"
 #include "support/precisions.hpp"
-#include "veridem/protocol/collide.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -38,53 +24,21 @@
 namespace veridem {
 namespace {
 
-struct Case {
-  std::string r1, r2, gamma, gamma_b, end;
-};
-
-std::string describe(const Case& c) {
-  return "r1=" + c.r1 + " r2=" + c.r2 + " gamma=" + c.gamma + " gamma_b=" + c.gamma_b + " end=" + c.end;
-}
+using Case = testing::CollisionCase;
+using testing::describe;
 
 // So that rapidcheck prints a failing case (found by argument-dependent lookup).
 void showValue(const Case& c, std::ostream& os) { os << describe(c); }
 
-struct Measured {
-  double e_error, t_c_error, relative_floor, e_bound, t_c_bound;
-};
-
-// v0 = 10 m/s: the largest overlap is about 1e-3 of the smaller radius, as in
-// the paper's dense packings.
-template <class T> Measured measure(const Case& c, int divisor) {
-  CollideInput in;
-  in.r1 = c.r1, in.r2 = c.r2, in.gamma = c.gamma, in.gamma_b = c.gamma_b, in.end = c.end;
-  in.v0 = "10";
-  in.dt_divisor = std::to_string(divisor);
-  in.precision = PrecisionOf<T>::value;
-  const CollideResult r = collide_in<T>(in);
-  reference::CollisionSetup s;
-  s.r1 = r.r1, s.r2 = r.r2, s.m1 = r.m1, s.m2 = r.m2, s.k = r.k, s.gamma = r.gamma, s.gamma_b = r.gamma_b;
-  s.gap = r.gap, s.v1 = r.v1, s.v2 = r.v2;
-  s.end = (c.end == "force" && r.gamma > 0) ? reference::ContactEnd::force : reference::ContactEnd::overlap;
-  const reference::CollisionResult x = reference::collide(s);
-  const double position = double(2 * (r.r1 + r.r2));
-  const double floor = std::sqrt(double(divisor)) * double(eps<T>()) * position / double(x.max_overlap);
-  const double dt = double(r.time_step), m_red = double(r.m1 * r.m2 / (r.m1 + r.m2));
-  const double m_light = double(r.m1 < r.m2 ? r.m1 : r.m2), e = double(x.e);
-  const double jump = double(r.gamma) * dt / m_red * (1 + 1 / e);
-  const double lag = double(r.gamma_b) * dt / m_light;
-  const double spring = std::pow(pi<double>() / divisor, 2);
-  return {std::abs(r.e / e - 1), std::abs(r.t_c / double(x.t_c) - 1), floor, jump + lag + spring + floor,
-          2.0 / divisor + floor};
-}
-
 template <class T> void check_convergence(const Case& c, std::initializer_list<int> divisors = {200, 1600}) {
   for (int n : divisors) {
-    const Measured m = measure<T>(c, n);
-    RC_LOG() << describe(c) << " in " << precision_name<T>() << " N=" << n << ": e error " << m.e_error << " (bound "
-             << m.e_bound << "), t_c error " << m.t_c_error << " (bound " << m.t_c_bound << ")\n";
-    RC_ASSERT(m.e_error <= m.e_bound);
-    RC_ASSERT(m.t_c_error <= m.t_c_bound);
+    const testing::CollisionErrors m = testing::collision_errors<T>(c, n);
+    RC_LOG() << describe(c) << " in " << precision_name<T>() << " N=" << n << ": e error " << m.e << " (bound "
+             << m.e_bound << "), t_c error " << m.t_c << " (bound " << m.t_c_bound << "), max overlap error "
+             << m.max_overlap << " (bound " << m.overlap_bound << ")\n";
+    RC_ASSERT(m.e <= m.e_bound);
+    RC_ASSERT(m.t_c <= m.t_c_bound);
+    RC_ASSERT(m.max_overlap <= m.overlap_bound);
   }
 }
 
@@ -110,10 +64,44 @@ RC_GTEST_PROP(Restitution, ConvergesInFloat, ()) { check_convergence<float>(*cas
 RC_GTEST_PROP(Restitution, ConvergesInFloat128, ()) { check_convergence<float128>(*cases()); }
 RC_GTEST_PROP(Restitution, ConvergesInBin50, ()) { check_convergence<bin50>(*cases()); }
 
-// The time step is t_c / N with t_c the closed form of reference/ for this
-// pair: to 16 eps_T (masses, reduced mass, a square root, pi and two
-// divisions, each rounded once).  Catches a wrong mass or a double-rounded
-// constant in an extended-precision path.
+// The problem `veridem collide` simulates is the documented one
+// (reference/collision_inputs.hpp), computed here from the radii, rho, k,
+// gamma, v0 and N alone, for an unequal pair so that a swapped mass or a
+// frame that is not the zero-momentum one shows:
+//   masses   within 8 u_T: (4/3) pi r^3 rho is four roundings, pi and the
+//            radius as read are exact inputs here, 4/3 one more; 8 covers it;
+//   v1, v2   within 16 u_T (a mass ratio: two masses and a division);
+//   dt       within 16 eps_T (masses, reduced mass, a square root, pi and two
+//            divisions, each rounded once);
+//   gap      within 4 eps_T x + 16 u_T gap: the simulator places the centres
+//            at x = edge/2 -+ distance/2 with edge = 4 (r1 + r2), so each
+//            centre is rounded at ulp(x) <= 2 eps_T x, x = 2 (r1 + r2).
+template <class T> class Collide : public ::testing::Test {};
+TYPED_TEST_SUITE(Collide, testing::AllPrecisions, testing::PrecisionName);
+
+TYPED_TEST(Collide, SetsUpTheDocumentedProblem) {
+  using T = TypeParam;
+  using std::abs;
+  for (const std::string& end : {"overlap", "force"}) {
+    const Case unequal{"0.5e-3", "1.5e-3", "2", "0.1", end, "3"};
+    const CollideInput in = testing::collide_input(unequal, 50, PrecisionOf<T>::value);
+    const CollideResult r = collide_in<T>(in);
+    const reference::IndependentCollision x = reference::independent_collision(testing::documented_parameters<T>(in));
+    const bin50 u = bin50(eps<T>()) / 2;
+    EXPECT_LE(abs(r.m1 / x.setup.m1 - 1), 8 * u) << "m1 " << to_decimal(r.m1);
+    EXPECT_LE(abs(r.m2 / x.setup.m2 - 1), 8 * u) << "m2 " << to_decimal(r.m2);
+    EXPECT_LE(abs(r.v1 / x.setup.v1 - 1), 16 * u) << "v1 " << to_decimal(r.v1);
+    EXPECT_LE(abs(r.v2 / x.setup.v2 - 1), 16 * u) << "v2 " << to_decimal(r.v2);
+    EXPECT_LE(abs(r.time_step / x.dt - 1), 32 * u) << "dt " << to_decimal(r.time_step);
+    const bin50 x_centre = 2 * (x.setup.r1 + x.setup.r2);
+    EXPECT_LE(abs(r.gap - x.setup.gap), 8 * u * x_centre + 16 * u * x.setup.gap) << "gap " << to_decimal(r.gap);
+  }
+}
+
+// The paper's pair in every precision: dt = t_c / N with t_c the closed
+// form for m = (4/3) pi r^3 rho, r = 0.5 mm (collision_closed_form.hpp), to
+// 16 eps_T as above.  Catches a wrong mass or a double-rounded constant in
+// an extended-precision path.
 template <class T> class TimeStep : public ::testing::Test {};
 TYPED_TEST_SUITE(TimeStep, testing::AllPrecisions, testing::PrecisionName);
 
@@ -123,8 +111,8 @@ TYPED_TEST(TimeStep, IsTheClosedFormContactTimeOverN) {
   in.precision = PrecisionOf<T>::value;
   in.dt_divisor = "50";
   const CollideResult r = collide_in<T>(in);
-  const bin50 m_red = r.m1 * r.m2 / (r.m1 + r.m2);
-  const bin50 t_c = reference::underdamped_contact_time_overlap(m_red, r.k, r.gamma);
+  const bin50 m = reference::mass_of_sphere(bin50(from_decimal<T>("0.5e-3")), bin50(2000));
+  const bin50 t_c = reference::underdamped_contact_time_overlap(bin50(m / 2), bin50(100000000), bin50(1));
   using std::abs;
   EXPECT_LE(abs(r.time_step * 50 / t_c - 1), 16 * bin50(eps<T>())) << to_decimal(r.time_step);
 }
@@ -152,19 +140,32 @@ TEST(Restitution, ForceEndSeparatesFreely) {
   EXPECT_NEAR(r.e_separation / r.e, 1.0, 2.0 / 5000) << "e at force end " << r.e << ", at separation " << r.e_separation;
 }
 
-// For the paper's pair the first-order term dominates cleanly (equal
-// masses, no background: the jump alignment enters only through t_start):
-// the observed order between successive halvings of dt is 1 to within the
-// O(dt^2) next term, which at N >= 200 changes it by less than 0.05.
+// For the paper's pair the first-order term dominates (equal masses, no
+// background: the jump alignment enters only through t_start).  With
+// err(N) = c1/N + c2/N^2 + O(N^-3), the observed order between N/2 and N is
+//   p = log2(err(N/2)/err(N)) = 1 + log2((1 + 2a/N)/(1 + a/N)),  a = c2/c1,
+// so |p - 1| <= log2((1 + 2|a|/N)/(1 + |a|/N)) (to O(N^-2); for a < 0 the
+// same bound holds to first order in a/N).  c2 is bounded by the Verlet
+// term of the convergence bound, |c2| <= (omega0 t_c)^2 (B_spring times
+// N^2); c1 is taken from the finest run, c1 = N err(N) at N = 3200, which
+// the O(1/N) term changes by less than 0.02 relative there.  The bound
+// shrinks from 0.17 at N = 400 to 0.03 at N = 3200; it is failed by any
+// loss of the first order (p near 0) or an accidental second order (p near 2).
 TEST(Restitution, PaperPairIsFirstOrderInDt) {
   const Case paper{"0.5e-3", "0.5e-3", "1", "0", "overlap"};
-  double previous = measure<double>(paper, 200).e_error;
-  for (int n : {400, 800, 1600, 3200}) {
-    const double error = measure<double>(paper, n).e_error;
-    const double order = std::log2(previous / error);
-    std::printf("paper pair N=%4d  e error %.3e  observed order %.3f\n", n, error, order);
-    EXPECT_NEAR(order, 1.0, 0.05);
-    previous = error;
+  const std::vector<int> divisors{200, 400, 800, 1600, 3200};
+  std::vector<double> error;
+  for (int n : divisors) error.push_back(testing::collision_errors<double>(paper, n).e);
+  const CollideInput in = testing::collide_input(paper, 1, Precision::double_);
+  const reference::IndependentCollision x = reference::independent_collision(testing::documented_parameters<double>(in));
+  const double omega0_t_c = double(x.omega0 * x.dt);  // divisor 1: dt = t_c
+  const double a = omega0_t_c * omega0_t_c / (divisors.back() * error.back());
+  for (std::size_t i = 1; i < divisors.size(); ++i) {
+    const double n = divisors[i], order = std::log2(error[i - 1] / error[i]);
+    const double bound = std::log2((1 + 2 * a / n) / (1 + a / n));
+    std::printf("paper pair N=%4d  e error %.3e  observed order %.4f  (bound |p-1| <= %.3f)\n", divisors[i], error[i],
+                order, bound);
+    EXPECT_NEAR(order, 1.0, bound);
   }
 }
 
