@@ -2,3 +2,7 @@
 add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:veridem>
                           ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli PROPERTIES LABELS default)
+
+# Every time-series column, the dt path and collide's JSON against independent recomputations.
+add_test(NAME reported_quantities COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reported_quantities.py $<TARGET_FILE:veridem>)
+set_tests_properties(reported_quantities PROPERTIES LABELS default)
