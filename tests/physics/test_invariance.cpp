@@ -125,6 +125,7 @@ constexpr std::array<int, 3> identity{0, 1, 2}, no_flip{1, 1, 1};
 // 3 + 2) u L_max per component, D = 10 sqrt(3) u L_max < 18 u L_max.
 template <class T> void check_translation(const testing::SystemRecipe& recipe, const std::array<int, 3>& shift) {
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   System<T> moved = s;
   const Vec3<T> L = s.box.edges();
   Vec3<T> t;
@@ -155,6 +156,7 @@ RC_GTEST_PROP(Invariance, WholeEdgeShiftIsExactOnARepresentableGrid, ()) {
   testing::SystemRecipe recipe = *testing::system_recipes();
   recipe.strain_permille = {0, 0, 0};  // edges() = reference * exp(0), exact
   System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   const std::array<int, 3> n = *rc::gen::container<std::array<int, 3>>(rc::gen::inRange(-2, 3));
   const T grid = std::ldexp(1.0, -40), edge_grid = std::ldexp(1.0, -30);
   // Generic positions first (measurement only).
@@ -192,6 +194,7 @@ RC_GTEST_PROP(Invariance, WholeEdgeShiftIsExactOnARepresentableGrid, ()) {
 // per-particle contact counts are permuted exactly, the count is equal.
 template <class T> void check_relabelling(const testing::SystemRecipe& recipe, std::uint64_t seed) {
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   std::vector<std::size_t> order(s.particles.size());
   std::iota(order.begin(), order.end(), 0);
   std::mt19937_64 random(seed);
@@ -244,6 +247,7 @@ RC_GTEST_PROP(Invariance, RelabellingInFloat128, ()) {
 // < 11 u L_max.
 template <class T> void check_cuboid_symmetry(const testing::SystemRecipe& recipe, int permutation, int reflections) {
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   std::array<int, 3> perm{0, 1, 2};
   for (int i = 0; i < permutation; ++i) std::next_permutation(perm.begin(), perm.end());
   std::array<int, 3> sign;

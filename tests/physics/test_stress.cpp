@@ -56,6 +56,7 @@ template <class T> CellList<T> cells_of(const System<T>& s) {
 // division by V see identical operands in the same order.
 template <class T> void check_exactly_symmetric(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   const auto p = paper_params<Paper, T>();
   const ContactSums<T> sums = contact_sums<Paper>(s, cells_of(s), p);
   RC_LOG() << precision_name<T>() << ", " << sums.contacts << " contacts\n" << testing::as_scene_toml(s, paper_effects);
@@ -105,6 +106,7 @@ template <class M, class T> Mat3<T> per_particle_stress(const System<T>& s, cons
 
 template <class T> void check_per_particle_form(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   const auto p = paper_params<Paper, T>();
   const CellList<T> cells = cells_of(s);
   const ContactSums<T> sums = contact_sums<Paper>(s, cells, p);
@@ -140,6 +142,7 @@ RC_GTEST_PROP(Stress, EqualsPerParticleBranchSumInFloat128, ()) {
 template <class T> void check_forces_sum_to_zero(const testing::SystemRecipe& recipe) {
   using M = SpringDashpot;
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   const auto p = paper_params<M, T>();
   const CellList<T> cells = cells_of(s);
   std::vector<Vec3<T>> force;
@@ -179,6 +182,7 @@ template <class T> void check_momentum(const testing::SystemRecipe& recipe, cons
   using std::abs;
   using M = SpringDashpot;
   System<T> s0 = testing::build_system<T>(recipe);
+  testing::classify_contacts(s0);
   const auto p = paper_params<M, T>();
   using std::sqrt;
   const T m_min = *std::min_element(s0.particles.mass.begin(), s0.particles.mass.end());
@@ -256,6 +260,7 @@ RC_GTEST_PROP(Stress, IsStrainDerivativeOfElasticEnergyInBin50, ()) {
   using std::abs;
   const testing::SystemRecipe recipe = *testing::system_recipes(40);
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   const auto p = params<M>(stiffness<T>(), T(0), T(0));
   // The smallest relative distance of any pair from touching.
   T margin = 1;
