@@ -278,6 +278,61 @@ class RunColumns(unittest.TestCase):
         self.assertLessEqual(abs(grown - 0.05), 1e-9)
 
 
+PROBE_SCENE = SCENE.replace("[[stages]]", """[probes]
+amplitude = 1e-6
+unbalanced_force = 1e-6
+relaxation = "fire"
+[[stages]]""", 1).replace("volume_fraction = 0.66", "volume_fraction = 0.72").replace(
+    "deviatoric_strain = 0.05", "deviatoric_strain = 0.02\nprobe_every = 0.01")
+
+
+class ProbeColumns(unittest.TestCase):
+    """The probes' base-state columns against their stored relaxed base states (box at rest)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        scene = os.path.join(cls.tmp.name, "probes.toml")
+        with open(scene, "w") as f:
+            f.write(PROBE_SCENE)
+        cls.path = os.path.join(cls.tmp.name, "probes.h5")
+        veridem("run", scene, "-o", cls.path, "-q")
+        cls.file = h5py.File(cls.path, "r")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.file.close()
+        cls.tmp.cleanup()
+
+    def test_base_state_columns_equal_the_stored_base_states_recomputed(self):
+        probes = self.file["stages/3_shear/probes"]
+        count = len(probes["pressure"])
+        self.assertEqual(count, 3, "probes at eps_dev = 0, 0.01, 0.02")
+        for k in range(count):
+            b = BruteForce(probes["base_states"][str(k)], np.zeros(3))
+            col = {key: np.array(probes[key])[k] for key in probes if key != "base_states"}
+            self.assertEqual(b.ambiguous, 0)
+            self.assertGreater(b.contacts, b.n)
+            self.assertEqual(col["coordination"], 2 * b.contacts / b.n)
+            c_star = 2 * b.nonrattler_contacts / b.nonrattlers if b.nonrattlers else 0.0
+            self.assertEqual(col["coordination_nonrattler"], c_star)
+            self.assertLessEqual(abs(col["volume_fraction"] - b.volume_fraction), b.volume_fraction_bound)
+            for prefix, tensor, bound in (("stress", b.stress, b.stress_bound), ("fabric", b.fabric, b.fabric_bound)):
+                scale = 3 * bound + 16 * U * np.linalg.norm(tensor)  # as in RunColumns.check_stage
+                iso = "pressure" if prefix == "stress" else "fabric_v"
+                expected_iso = np.trace(tensor) / 3 if prefix == "stress" else np.trace(tensor)
+                self.assertLessEqual(abs(col[iso] - expected_iso), scale, f"probe {k} {iso}")
+                self.assertLessEqual(abs(col[prefix + "_dev"] - deviatoric(tensor)), 1.3 * scale, f"probe {k} {prefix}_dev")
+                signed = math.sqrt(3) / 2 * (tensor[0, 0] - tensor[2, 2])
+                self.assertLessEqual(abs(col[prefix + "_dev_signed"] - signed), scale, f"probe {k} {prefix}_dev_signed")
+            # The probe's position on the path: eps_dev of the base state's box.
+            self.assertLessEqual(abs(col["strain_dev"] - deviatoric(np.diag(b.strain))), 16 * U * np.abs(b.strain).sum())
+            # Probes are taken at whole steps: within one step's growth of
+            # eps_dev (0.02 over the stage's steps) of each multiple of 0.01.
+            per_step = 0.02 / int(self.file["stages/3_shear"].attrs["steps"][0])
+            self.assertLessEqual(abs(col["strain_dev"] - 0.01 * k), per_step, "probes every 0.01 of eps_dev")
+
+
 class CollideJson(unittest.TestCase):
     """collide's JSON against the closed forms, masses from rho and the radii (no simulator state)."""
 
