@@ -199,6 +199,10 @@ class RunColumns(unittest.TestCase):
             t = np.array(g["series/time"])
             self.assertLessEqual(abs((t[-1] - t[0]) - steps * dt), (steps + 24) * U * t[-1] + 24 * U * steps * dt, name)
 
+    def test_k_star_is_k_over_the_nominal_mean_diameter(self):
+        # k* = k / (2 <r>) with the distribution's mean (docs/model.md), one rounding.
+        self.assertLessEqual(abs(float(self.file.attrs["k_star"]) / (K / (2 * MEAN_RADIUS)) - 1), 2 * U)
+
     def stage(self, name):
         g = self.file["stages"][name]
         series = g["series"]
@@ -279,8 +283,8 @@ class RunColumns(unittest.TestCase):
 
 
 PROBE_SCENE = SCENE.replace("[[stages]]", """[probes]
-amplitude = 1e-6
-unbalanced_force = 1e-6
+amplitude = {amplitude}
+unbalanced_force = 1e-10
 relaxation = "fire"
 [[stages]]""", 1).replace("volume_fraction = 0.66", "volume_fraction = 0.72").replace(
     "deviatoric_strain = 0.05", "deviatoric_strain = 0.02\nprobe_every = 0.01")
@@ -289,20 +293,52 @@ relaxation = "fire"
 class ProbeColumns(unittest.TestCase):
     """The probes' base-state columns against their stored relaxed base states (box at rest)."""
 
+    AMPLITUDE, TAU = 1e-6, 1e-10
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        scene = os.path.join(cls.tmp.name, "probes.toml")
-        with open(scene, "w") as f:
-            f.write(PROBE_SCENE)
-        cls.path = os.path.join(cls.tmp.name, "probes.h5")
-        veridem("run", scene, "-o", cls.path, "-q")
-        cls.file = h5py.File(cls.path, "r")
+        cls.files = {}
+        for sign, amplitude in (("+", "1e-6"), ("-", "-1e-6")):  # the same path, probed in compression and extension
+            scene = os.path.join(cls.tmp.name, f"probes{sign}.toml")
+            with open(scene, "w") as f:
+                f.write(PROBE_SCENE.replace("{amplitude}", amplitude))
+            path = os.path.join(cls.tmp.name, f"probes{sign}.h5")
+            veridem("run", scene, "-o", path, "-q")
+            cls.files[sign] = h5py.File(path, "r")
+        cls.file = cls.files["+"]
 
     @classmethod
     def tearDownClass(cls):
-        cls.file.close()
+        for f in cls.files.values():
+            f.close()
         cls.tmp.cleanup()
+
+    def test_probe_and_hessian_columns_agree_within_the_relaxation_bound(self):
+        # The probe route's secant moduli M(+e), M(-e) and the Hessian route's
+        # tangent M_H, column by column (B, A1, A2, G): the mean of +-e is the
+        # tangent to O(e^2) (the first-order terms cancel; the second-order
+        # one is (e / eps_c) times the first-order one |M+ - M-|/2, eps_c ~
+        # delta / r >= 1e-3 here, so 1e-3 of it), and each relaxed stress is
+        # off by at most tau |sigma| (docs/verification.md, moduli), so each
+        # secant by r = 2 tau |sigma| / e.  No contact may change in a probe.
+        plus = self.files["+"]["stages/3_shear/probes"]
+        minus = self.files["-"]["stages/3_shear/probes"]
+        k_star = float(self.file.attrs["k_star"])
+        for k in range(len(plus["pressure"])):
+            self.assertEqual(list(plus["contacts_opened"][k]) + list(plus["contacts_closed"][k]), [0, 0, 0, 0])
+            self.assertEqual(list(minus["contacts_opened"][k]) + list(minus["contacts_closed"][k]), [0, 0, 0, 0])
+            self.assertTrue(plus["relaxed"][k] and minus["relaxed"][k])
+            b = BruteForce(plus["base_states"][str(k)], np.zeros(3))
+            r = 2 * self.TAU * np.linalg.norm(b.stress) / self.AMPLITUDE
+            m_plus, m_minus, hessian = plus["moduli"][k], minus["moduli"][k], plus["moduli_hessian"][k]
+            np.testing.assert_array_equal(hessian, minus["moduli_hessian"][k])  # the same base state
+            for i, name in enumerate(("B", "A1", "A2", "G")):
+                mean, first_order = (m_plus[i] + m_minus[i]) / 2, abs(m_plus[i] - m_minus[i]) / 2
+                bound = r + 1e-3 * first_order
+                self.assertLessEqual(abs(mean - hessian[i]), bound,
+                                     f"probe {k} {name}: (+e) {m_plus[i] / k_star:.7f} (-e) {m_minus[i] / k_star:.7f} "
+                                     f"Hessian {hessian[i] / k_star:.7f} k*, bound {bound / k_star:.2e} k*")
 
     def test_base_state_columns_equal_the_stored_base_states_recomputed(self):
         probes = self.file["stages/3_shear/probes"]
