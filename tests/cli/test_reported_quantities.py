@@ -407,6 +407,13 @@ class CollideJson(unittest.TestCase):
                     spring = (x["w0"] * x["dt"]) ** 2
                     self.assertLessEqual(abs(out["e"] / x["e"] - 1), jump * (1 + 1 / x["e"]) + spring, label)
                     self.assertLessEqual(abs(out["t_c"] / x["t_c"] - 1), 2 * x["dt"] / x["t_c"] + jump, label)
+                    # steps: the step at which the end was detected, the first after
+                    # t_start + t_c, t_start = gap / v0 = 0.3 pi / omega0 (the
+                    # documented frame, no background); within the t_c bound.
+                    t_end = 0.3 * math.pi / x["w0"] + x["t_c"]
+                    slack = (2 * x["dt"] / x["t_c"] + jump) * x["t_c"]
+                    self.assertGreaterEqual(out["steps"] * x["dt"], t_end - slack, label)
+                    self.assertLessEqual(out["steps"] * x["dt"], t_end + x["dt"] + slack, label)
 
 
 if __name__ == "__main__":
