@@ -2,8 +2,9 @@
 // brute-force recomputations from the all-pairs contact list.
 //
 // Systems: tests/support/random_system.hpp (random centres, any overlaps, 2
-// to 200 spheres in boxes of 1 to 6 cells per edge: from dilute gases with
-// no contacts to packings with ~20 contacts per sphere), the paper's law.
+// to 200 spheres, w = 1 .. 10, from dilute gases with a single contact to
+// packings with ~20 contacts per sphere; the classes are reported by
+// classify_contacts), the paper's law.
 #include "physics/physics_support.hpp"
 
 #include <gtest/gtest.h>

@@ -135,7 +135,7 @@ template <class T> void classify_contacts(const System<T>& s) {
   RC_CLASSIFY(z >= 1 && z < 4, "1 <= Z < 4");
   RC_CLASSIFY(z >= 4, "Z >= 4 (many contacts per sphere)");
   RC_CLASSIFY(w >= 3, "w >= 3");
-  RC_CLASSIFY(w >= 10, "w >= 10");
+  RC_CLASSIFY(w >= 5, "w >= 5 (the sampled spread of the w = 10 recipes)");
   RC_CLASSIFY(across, "a contact across the periodic boundary");
   RC_ASSERT(contacts > 0u);
 }

@@ -9,6 +9,8 @@
 #include "veridem/observables/tensor_invariants.hpp"
 
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <rapidcheck/gtest.h>
 
 namespace veridem {
@@ -37,7 +39,11 @@ RC_GTEST_PROP(DeviatoricMagnitude, IsEquationOneInFloat128, ()) { check_equation
 TEST(DeviatoricMagnitude, OfPureShearStrain) {
   // E = e (1, 0, -1): eigenvalues e, 0, -e, eq. (1) gives sqrt(3) |e|.
   const Mat3<double> e = Vec3<double>(0.01, 0, -0.01).asDiagonal();
-  EXPECT_NEAR(deviatoric_magnitude(e), std::sqrt(3.0) * 0.01, 1e-17);
+  // Round-off: the code rounds about six times (deviator, squares, sum,
+  // 3/2, sqrt), the expected value twice (sqrt(3), the product), each
+  // within u relative: 8 u of sqrt(3) 0.01 (1.5e-17; was a bare 1e-17).
+  const double u = std::numeric_limits<double>::epsilon() / 2;
+  EXPECT_NEAR(deviatoric_magnitude(e), std::sqrt(3.0) * 0.01, 8 * u * std::sqrt(3.0) * 0.01);
   EXPECT_EQ(deviatoric_magnitude(Mat3<double>(Mat3<double>::Identity() * 7)), 0.0);
 }
 
