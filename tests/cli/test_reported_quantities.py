@@ -101,7 +101,9 @@ class BruteForce:
         self.n = n
         stress = np.zeros((3, 3))
         fabric = np.zeros((3, 3))
-        stress_bound = fabric_bound = energy_bound = dissipation_bound = 0.0
+        # *_abs: sums of |terms| (summation error); *_err: absolute errors
+        # carried in from each term's overlap and overlap rate.
+        stress_abs = stress_err = fabric_bound = energy_bound = dissipation_abs = dissipation_err = 0.0
         elastic = dissipation = 0.0
         pairs = []
         self.ambiguous = 0
@@ -129,10 +131,14 @@ class BruteForce:
                 dissipation += GAMMA * rate * rate
                 delta_error = 4 * U * radius_sum
                 speed = float(np.linalg.norm(dl_dt))
-                stress_bound += (abs(f) + K * delta_error + GAMMA * 8 * U * speed) * d
+                stress_abs += abs(f) * d
+                stress_err += (K * delta_error + GAMMA * 8 * U * speed) * d  # delta within 4 u R, delta' within 8 u |dl/dt|
                 fabric_bound += particle_volume[i] + particle_volume[j]
                 energy_bound += K * overlap * delta_error
-                dissipation_bound += GAMMA * (rate * rate + 16 * U * speed * speed)
+                dissipation_abs += GAMMA * rate * rate
+                # the code forms the dashpot's power as (f_n - f_elastic) delta': a
+                # difference of two rounded forces of size k delta
+                dissipation_err += GAMMA * 2 * abs(rate) * 8 * U * speed + 2 * U * (abs(f) + K * overlap) * abs(rate)
         nc = len(pairs)
         background = float(np.sum(GAMMA_B * np.sum(self.v * self.v, axis=1)))
         self.contacts = nc
@@ -143,10 +149,10 @@ class BruteForce:
         # Sums of nc terms, each term within ~10 u of itself (products and the
         # tensor n n): (nc + 10) u of the sum of |terms|, plus the overlap's
         # own error carried through.
-        self.stress_bound = (nc + 10) * U * stress_bound / self.volume
+        self.stress_bound = ((nc + 10) * U * stress_abs + stress_err) / self.volume
         self.fabric_bound = (nc + 10) * U * fabric_bound / self.volume
         self.elastic_bound = (nc + 10) * U * elastic + energy_bound
-        self.dissipation_bound = (nc + n + 10) * U * (dissipation_bound + background)
+        self.dissipation_bound = (nc + n + 10) * U * (dissipation_abs + background) + dissipation_err
         self.kinetic = float(np.sum(self.m * np.sum(self.v * self.v, axis=1)) / 2)
         self.kinetic_bound = (n + 10) * U * self.kinetic
         self.volume_fraction = float(np.sum(particle_volume)) / self.volume

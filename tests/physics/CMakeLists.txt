@@ -7,7 +7,8 @@ add_executable(physics_tests
   test_invariance.cpp
   test_fabric.cpp
   test_cluster_rotation.cpp
-  test_force_balance.cpp)
+  test_force_balance.cpp
+  test_snapshot.cpp)
 target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(physics_tests PRIVATE veridem_core rapidcheck_gtest rapidcheck GTest::gtest_main)
 gtest_discover_tests(physics_tests PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100"

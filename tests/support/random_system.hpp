@@ -86,7 +86,10 @@ template <class T> System<T> build_system(const SystemRecipe& r) {
     s.particles.velocity.push_back(Vec3<T>(uniform() - T(1) / 2, uniform() - T(1) / 2, uniform() - T(1) / 2));
     s.particles.mass.push_back(sphere_volume(s.particles.radius.back()) * 2000);
   }
-  if (r.r_max_um > r.r_min_um) s.particles.radius[0] = r_max;  // the cell size is set by the largest
+  if (r.r_max_um > r.r_min_um) {  // the cell size is set by the largest; its mass follows (density 2000)
+    s.particles.radius[0] = r_max;
+    s.particles.mass[0] = sphere_volume(r_max) * 2000;
+  }
   if (r.particles >= 2) {  // the guaranteed contact
     Vec3<T> direction;
     do {
