@@ -393,33 +393,38 @@ class CollideJson(unittest.TestCase):
                 "dt": math.pi / w / 5000, "m_red": m_red, "w0": w0}
 
     def test_unequal_pairs_give_the_closed_forms(self):
-        for r1, r2 in (("0.5e-3", "1.5e-3"), ("2e-3", "0.2e-3")):
-            for end in ("overlap", "force"):
-                for v0 in ("1", "3"):
-                    out = json.loads(veridem("collide", "--r1", r1, "--r2", r2, "--end", end, "--v0", v0, "--json").stdout)
-                    x = self.closed_forms(float(r1), float(r2), end)
-                    label = f"{r1} + {r2} {end} v0 = {v0}"
-                    # The exact column and dt: closed forms evaluated in double here,
-                    # in 50 digits (e, t_c) or in double (dt) there: ~20 roundings,
-                    # condition <= 10 (atan, exp of eta t_c ~ 0.2).
-                    self.assertLessEqual(abs(out["e_exact"] / x["e"] - 1), 400 * U, label)
-                    self.assertLessEqual(abs(out["t_c_exact"] / x["t_c"] - 1), 400 * U, label)
-                    self.assertLessEqual(abs(out["max_overlap_exact"] / (float(v0) * x["max_overlap_per_v0"]) - 1), 400 * U, label)
-                    self.assertLessEqual(abs(out["dt"] / x["dt"] - 1), 32 * U, label)
-                    # The measured values within the first-order bound of
-                    # docs/verification.md (N = 5000, no background):
-                    # gamma dt/m_red (1 + 1/e) + (omega0 dt)^2, and 2 dt/t_c + gamma dt/m_red.
-                    jump = GAMMA * x["dt"] / x["m_red"]
-                    spring = (x["w0"] * x["dt"]) ** 2
-                    self.assertLessEqual(abs(out["e"] / x["e"] - 1), jump * (1 + 1 / x["e"]) + spring, label)
-                    self.assertLessEqual(abs(out["t_c"] / x["t_c"] - 1), 2 * x["dt"] / x["t_c"] + jump, label)
-                    # steps: the step at which the end was detected, the first after
-                    # t_start + t_c, t_start = gap / v0 = 0.3 pi / omega0 (the
-                    # documented frame, no background); within the t_c bound.
-                    t_end = 0.3 * math.pi / x["w0"] + x["t_c"]
-                    slack = (2 * x["dt"] / x["t_c"] + jump) * x["t_c"]
-                    self.assertGreaterEqual(out["steps"] * x["dt"], t_end - slack, label)
-                    self.assertLessEqual(out["steps"] * x["dt"], t_end + x["dt"] + slack, label)
+        cases = [(r1, r2, end, v0, "double") for r1, r2 in (("0.5e-3", "1.5e-3"), ("2e-3", "0.2e-3"))
+                 for end in ("overlap", "force") for v0 in ("1", "3")]
+        # The wide precisions through the same command (the closed forms here are
+        # double, so the double tolerances apply; the set-up in each precision
+        # is checked exactly by Collide/<precision>.SetsUpTheDocumentedProblem).
+        cases += [("0.5e-3", "1.5e-3", "force", "3", p) for p in ("long_double", "float128", "bin50")]
+        for r1, r2, end, v0, precision in cases:
+            out = json.loads(veridem("collide", "--r1", r1, "--r2", r2, "--end", end, "--v0", v0,
+                                     "--precision", precision, "--json").stdout)
+            x = self.closed_forms(float(r1), float(r2), end)
+            label = f"{r1} + {r2} {end} v0 = {v0} {precision}"
+            # The exact column and dt: closed forms evaluated in double here,
+            # in 50 digits (e, t_c) or in double (dt) there: ~20 roundings,
+            # condition <= 10 (atan, exp of eta t_c ~ 0.2).
+            self.assertLessEqual(abs(out["e_exact"] / x["e"] - 1), 400 * U, label)
+            self.assertLessEqual(abs(out["t_c_exact"] / x["t_c"] - 1), 400 * U, label)
+            self.assertLessEqual(abs(out["max_overlap_exact"] / (float(v0) * x["max_overlap_per_v0"]) - 1), 400 * U, label)
+            self.assertLessEqual(abs(out["dt"] / x["dt"] - 1), 32 * U, label)
+            # The measured values within the first-order bound of
+            # docs/verification.md (N = 5000, no background):
+            # gamma dt/m_red (1 + 1/e) + (omega0 dt)^2, and 2 dt/t_c + gamma dt/m_red.
+            jump = GAMMA * x["dt"] / x["m_red"]
+            spring = (x["w0"] * x["dt"]) ** 2
+            self.assertLessEqual(abs(out["e"] / x["e"] - 1), jump * (1 + 1 / x["e"]) + spring, label)
+            self.assertLessEqual(abs(out["t_c"] / x["t_c"] - 1), 2 * x["dt"] / x["t_c"] + jump, label)
+            # steps: the step at which the end was detected, the first after
+            # t_start + t_c, t_start = gap / v0 = 0.3 pi / omega0 (the
+            # documented frame, no background); within the t_c bound.
+            t_end = 0.3 * math.pi / x["w0"] + x["t_c"]
+            slack = (2 * x["dt"] / x["t_c"] + jump) * x["t_c"]
+            self.assertGreaterEqual(out["steps"] * x["dt"], t_end - slack, label)
+            self.assertLessEqual(out["steps"] * x["dt"], t_end + x["dt"] + slack, label)
 
 
 if __name__ == "__main__":
