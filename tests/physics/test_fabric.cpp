@@ -2,8 +2,9 @@
 // brute-force recomputations from the all-pairs contact list.
 //
 // Systems: tests/support/random_system.hpp (random centres, any overlaps, 2
-// to 200 spheres in boxes of 1 to 6 cells per edge: from dilute gases with
-// no contacts to packings with ~20 contacts per sphere), the paper's law.
+// to 200 spheres, w = 1 .. 10, from dilute gases with a single contact to
+// packings with ~20 contacts per sphere; the classes are reported by
+// classify_contacts), the paper's law.
 #include "physics/physics_support.hpp"
 
 #include <gtest/gtest.h>
@@ -52,6 +53,7 @@ rc::Gen<testing::SystemRecipe> dense_recipes(int max_particles) {
 // brute-force list (the same two roundings, so bit for bit).
 template <class T> void check_fabric_trace(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   const Simulation<M, T> sim(s, paper<T>(), T(1) / 1000000000);  // never stepped: the observables of s
   const ContactSums<T> sums = contact_sums<M>(sim.system(), sim.cells(), sim.params());
   const Snapshot<T> snap = snapshot(sim);
@@ -96,6 +98,7 @@ RC_GTEST_PROP(Fabric, TraceIsVolumeWeightedContactCountInFloat128, ()) {
 // exactly.  Integer counts: no tolerance.
 template <class T> void check_rattlers(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
+  testing::classify_contacts(s);
   const Simulation<M, T> sim(s, paper<T>(), T(1) / 1000000000);
   const NonRattlers<T> engine = remove_rattlers<M>(sim.system(), sim.cells(), sim.params());
   const Snapshot<T> snap = snapshot(sim);
