@@ -16,6 +16,15 @@
 //   simple cubic, 6 neighbours +-e_i, V_p = r^3:
 //     p0 = k x/r, C11 = k/r, C12 = k x/r, C44 = -k x/r, K = (k/(3r))(1 + 2x)
 //     (no shear rigidity from normal springs: a degenerate case).
+//   BCC, 8 neighbours (+-1,+-1,+-1)/sqrt3, V_p = 4 r^3/(3 sqrt3): every n_a^2 = 1/3, so the
+//   Born part W = (1/V_p) sum_half (k r^2 + f r) n_x^4 = (k/(sqrt3 r))(1 + x) is the same for
+//   C11, C12 and C44 and only the pre-stress terms of (A2) split them:
+//     p0  = sqrt3 k x/r
+//     C11 = W - p0 = (k/(sqrt3 r))(1 - 2x),   C12 = W + p0 = (k/(sqrt3 r))(1 + 4x),
+//     C44 = W - p0 = C11,                     K = (k/(sqrt3 r))(1 + 2x)
+//     C11 - C12 = -2 p0 < 0: nearest-neighbour central springs give BCC no tetragonal
+//     shear rigidity (zero at x = 0, negative under load) — an unstable state whose
+//     moduli the affine formula still gives exactly (no relaxation: b = 0).
 // C11 = C_1111, C12 = C_1122, C44 = C_1212 (Voigt notation, cubic axes).
 //
 // Probes along the cubic axes (d sigma = C : d eps, increments):
@@ -29,6 +38,7 @@
 #include <boost/math/constants/constants.hpp>
 
 #include <array>
+#include <cmath>
 
 namespace veridem::reference {
 
@@ -65,6 +75,21 @@ CubicElasticConstants<T> simple_cubic_elastic_constants(const T& radius, const T
   c.C12 = k * x / r;
   c.C44 = -k * x / r;
   c.K = k / (3 * r) * (1 + 2 * x);
+  return c;
+}
+
+template <class T>
+CubicElasticConstants<T> bcc_elastic_constants(const T& radius, const T& k, const T& overlap) {
+  using std::sqrt;
+  const T root3 = sqrt(T(3));
+  const T r = 2 * radius - overlap;
+  const T x = overlap / r;
+  CubicElasticConstants<T> c;
+  c.p0 = root3 * k * x / r;
+  c.C11 = k / (root3 * r) * (1 - 2 * x);
+  c.C12 = k / (root3 * r) * (1 + 4 * x);
+  c.C44 = c.C11;
+  c.K = k / (root3 * r) * (1 + 2 * x);
   return c;
 }
 

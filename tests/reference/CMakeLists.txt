@@ -5,6 +5,7 @@ add_executable(reference_tests
   test_two_body_collision.cpp
   test_modal_response.cpp
   test_lattice_elastic_constants.cpp
+  test_prestrained_lattice.cpp
   test_affine_stiffness.cpp
   test_isotropic_relations.cpp
 )

@@ -46,6 +46,17 @@ std::vector<std::array<Real, 3>> simple_cubic_shell() {
   return shell;
 }
 
+// BCC nearest-neighbour shell: the eight (+-1, +-1, +-1)/sqrt3.
+std::vector<std::array<Real, 3>> bcc_shell() {
+  using std::sqrt;
+  const Real s = 1 / sqrt(Real(3));
+  std::vector<std::array<Real, 3>> shell;
+  for (const int a : {-1, 1})
+    for (const int b : {-1, 1})
+      for (const int c : {-1, 1}) shell.push_back({a * s, b * s, c * s});
+  return shell;
+}
+
 // One particle's contacts: half the shell (each contact is shared by two particles).
 std::vector<ContactData<Real>> contacts_of_one_particle(const std::vector<std::array<Real, 3>>& shell,
                                                          const Real& overlap) {
@@ -116,6 +127,21 @@ TEST(LatticeElasticConstants, SimpleCubicClosedFormsMatchGeneralAffineFormula) {
     const auto c = simple_cubic_elastic_constants(kRadius, kSpring, overlap);
     expect_cubic(affine_stiffness(contacts, V), contact_stress(contacts, V), c, kSpring / r);
     EXPECT_TRUE(near(c.K, (c.C11 + 2 * c.C12) / 3, 100 * kEps * kSpring / r));
+  }
+}
+
+// BCC: cube a = 2r/sqrt3, 2 particles per cube, V_p = a^3/2 = 4 r^3/(3 sqrt3).
+TEST(LatticeElasticConstants, BccClosedFormsMatchGeneralAffineFormula) {
+  using std::sqrt;
+  for (const Real& overlap : {Real(0), kRadius / 100, kRadius / 7}) {
+    const Real r = 2 * kRadius - overlap;
+    const auto contacts = contacts_of_one_particle(bcc_shell(), overlap);
+    ASSERT_EQ(contacts.size(), 4u);
+    const Real V = 4 * r * r * r / (3 * sqrt(Real(3)));
+    const auto c = bcc_elastic_constants(kRadius, kSpring, overlap);
+    expect_cubic(affine_stiffness(contacts, V), contact_stress(contacts, V), c, kSpring / r);
+    EXPECT_TRUE(near(c.K, (c.C11 + 2 * c.C12) / 3, 100 * kEps * kSpring / r));
+    EXPECT_TRUE(near(c.C11 - c.C12, -2 * c.p0, 100 * kEps * kSpring / r));  // no tetragonal shear rigidity
   }
 }
 
