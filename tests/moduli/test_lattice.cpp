@@ -1,6 +1,8 @@
 // The Hessian route on ideal pre-compressed cubic lattices against the exact
 // constants of reference/lattice_elastic_constants.hpp: B = K, G = C11 - C12,
-// A1 = A2 = 0, in double, float128 and bin50 (moduli.hpp's conventions).
+// A1 = A2 = 0, in double, float128 and bin50 (moduli.hpp's conventions), for
+// FCC, SC and BCC; and the unstable-mode count against the Fourier count of
+// reference/lattice_modes.hpp (SC and BCC are unstable with central springs).
 // A Bravais lattice relaxes nothing (every particle is a centre of inversion,
 // so the affine load (LR5) cancels pairwise), so the relaxed response must be
 // the affine one and the non-affine displacements must vanish to round-off.
@@ -35,6 +37,8 @@
 #include "veridem/protocol/lattice.hpp"
 
 #include "reference/lattice_elastic_constants.hpp"
+#include "reference/lattice_modes.hpp"
+#include "reference/real.hpp"
 #include "support/precisions.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -51,10 +55,14 @@ using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
 
 struct LatticeCase {
   LatticeKind kind;
-  int cells;  // the smallest legal box: FCC 2 (L = 2 sqrt2 d), SC 3 (L = 3 d), both > 4 r
+  int cells;  // the smallest legal box: FCC 2 (L = 2 sqrt2 d), SC 3 (L = 3 d), BCC 2 (L = 4 d / sqrt3), all > 4 r
   const char* name;
+  std::size_t contacts_per_particle;  // half the shell: 6, 3, 4
+  reference::CubicLattice reference_kind;
 };
-constexpr LatticeCase lattice_cases[] = {{LatticeKind::fcc, 2, "FCC"}, {LatticeKind::simple_cubic, 3, "SC"}};
+constexpr LatticeCase lattice_cases[] = {{LatticeKind::fcc, 2, "FCC", 6, reference::CubicLattice::fcc},
+                                         {LatticeKind::simple_cubic, 3, "SC", 3, reference::CubicLattice::simple_cubic},
+                                         {LatticeKind::bcc, 2, "BCC", 4, reference::CubicLattice::bcc}};
 constexpr int overlap_exponents[] = {4, 3, 2};  // delta / d = 10^-m
 
 template <class T> T radius() { return T(1) / 1000; }
@@ -114,8 +122,7 @@ TYPED_TEST(LatticeRoute, GeometryIsIdeal) {
         EXPECT_TRUE(s.particles.velocity[i].isZero());
         EXPECT_EQ(s.particles.mass[i], sphere_volume(radius<T>()) * density<T>());
       }
-      const std::size_t per_particle = c.kind == LatticeKind::fcc ? 6 : 3;
-      EXPECT_EQ(contacts, per_particle * s.particles.size()) << c.name << " 10^-" << m;
+      EXPECT_EQ(contacts, c.contacts_per_particle * s.particles.size()) << c.name << " 10^-" << m;
       const double tolerance = 8 * unit_roundoff<T>() * L;  // header: geometry
       EXPECT_LE(worst, tolerance) << c.name << " 10^-" << m;
       std::printf("[measured] %s %s delta/d = 1e-%d: %zu contacts, max |delta - overlap| / eps L = %.3g\n",
@@ -135,8 +142,9 @@ TYPED_TEST(LatticeRoute, ModuliEqualTheClosedForms) {
       const LinearResponse<T> r = linear_response<Spring>(s, cells, p);
       const Moduli<T> got = moduli_from_responses(r.d_stress[0], r.d_stress[1]);
       const T overlap = overlap_for<T>(m);
-      const auto exact = c.kind == LatticeKind::fcc
-                             ? reference::fcc_elastic_constants(radius<T>(), stiffness<T>(), overlap)
+      const auto exact = c.kind == LatticeKind::fcc ? reference::fcc_elastic_constants(radius<T>(), stiffness<T>(), overlap)
+                         : c.kind == LatticeKind::bcc
+                             ? reference::bcc_elastic_constants(radius<T>(), stiffness<T>(), overlap)
                              : reference::simple_cubic_elastic_constants(radius<T>(), stiffness<T>(), overlap);
 
       const ContactNetwork<T> net = contact_network<Spring>(s, cells, p);
@@ -167,7 +175,18 @@ TYPED_TEST(LatticeRoute, ModuliEqualTheClosedForms) {
       // Hessian is diagonal in Fourier space, lambda_a(q) = 2k c_a - 2(f/d)(c_b + c_c)
       // with c = 1 - cos(q d) in {0, 3/2, 3/2} for n = 3, negative exactly when
       // c_a = 0 and (c_b, c_c) != 0: 3 (n^2 - 1) = 24 unstable modes (x < 1/2).
+      // BCC: for q along a face diagonal, e.g. q ~ (1, 1, 0), only the two bonds
+      // (1, 1, +-1) have a phase, and the polarisation (1, -1, 0), normal to both,
+      // feels only their pre-stress: -2 (f/d) (1 - cos q.l) < 0, one unstable mode
+      // per nonzero class of each of the 6 face-diagonal families, 6 (n - 1).
+      // All three against the Fourier count of reference/lattice_modes.hpp (no
+      // zero eigenvalue there: the network is rigid, only unstable).
+      const auto modes = reference::lattice_mode_count(c.reference_kind, reference::Real(radius<T>()), reference::Real(stiffness<T>()),
+                                                       reference::Real(overlap), {}, c.cells, reference::Real("1e-20"));
+      EXPECT_EQ(modes.zero, 0);
+      EXPECT_EQ(r.unstable_modes, std::size_t(modes.negative)) << c.name;
       if (c.kind == LatticeKind::fcc) EXPECT_EQ(r.unstable_modes, 0u);
+      else if (c.kind == LatticeKind::bcc) EXPECT_EQ(r.unstable_modes, std::size_t(6 * (c.cells - 1)));
       else EXPECT_EQ(r.unstable_modes, std::size_t(3 * (c.cells * c.cells - 1)));
 
       const double scale = double(exact.K);

@@ -35,6 +35,7 @@
 #include "veridem/moduli/probe.hpp"
 #include "veridem/protocol/lattice.hpp"
 
+#include "reference/lattice_modes.hpp"
 #include "reference/prestrained_lattice_moduli.hpp"
 #include "support/packing.hpp"
 #include "support/precisions.hpp"
@@ -150,7 +151,13 @@ TYPED_TEST(PrestrainedLattice, HessianRouteGivesTheExactAnisotropicModuli) {
       worst = std::max(worst, std::abs(difference(got[m], exact[m])));
     }
     expect_discriminating(exact_m, tolerance, c.shear);
-    EXPECT_EQ(r.unstable_modes, 0u) << "a mildly sheared FCC lattice stays stable";
+    // The inertia of the simulator's Hessian against the Fourier count (reference/lattice_modes.hpp):
+    // the pre-strained FCC lattices here stay stable.
+    const auto modes = reference::lattice_mode_count(reference::CubicLattice::fcc, R(radius<T>()), R(stiffness<T>()), R(p.overlap),
+                                                     p.eps0, 2, R("1e-20"));
+    EXPECT_EQ(modes.zero, 0);
+    EXPECT_EQ(modes.negative, 0);
+    EXPECT_EQ(r.unstable_modes, std::size_t(modes.negative));
     const double k_star = k / (2 * double(radius<T>()));
     std::printf("[measured] %s overlap %s shear %s: exact B/k* %.9f A1/k* %.9f A2/k* %.9f G/k* %.9f; "
                 "max error %.3g Pa = %.2g of the bound (%.3g Pa), ||u|| %.2g of its bound\n",

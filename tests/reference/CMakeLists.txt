@@ -6,6 +6,8 @@ add_executable(reference_tests
   test_modal_response.cpp
   test_lattice_elastic_constants.cpp
   test_prestrained_lattice.cpp
+  test_lattice_modes.cpp
+  test_hcp_lattice_moduli.cpp
   test_affine_stiffness.cpp
   test_isotropic_relations.cpp
 )
