@@ -3,6 +3,7 @@
 # round-off of the precision or the integrator's order in dt.
 add_executable(physics_tests
   test_energy.cpp
+  test_energy_deforming_box.cpp
   test_stress.cpp
   test_invariance.cpp
   test_fabric.cpp
