@@ -207,6 +207,63 @@ class Moduli(unittest.TestCase):
             # a secant at e = 1e-6 differs from the tangent by O(e) relative to the moduli
             self.assertAlmostEqual(out[key], exact[key], delta=1e-5, msg=key)
 
+    @staticmethod
+    def prestrained_exact(shell, cell_volume, relative_overlap, s):
+        """(P1)-(P2) of reference/prestrained_lattice_moduli.hpp, written again in numpy:
+        the tangent moduli of a Bravais lattice (half shell of unit vectors, volume per
+        sphere / d^3) at the compression-positive strain s (1, 0, -1)."""
+        k, radius = 1e8, 1e-3
+        d = 2 * radius * (1 - relative_overlap)
+        stretch = np.exp(-np.array([s, 0.0, -s]))
+        volume = cell_volume * d ** 3 * stretch.prod()
+        bonds = [d * np.array(n) * stretch for n in shell]
+        sigma = sum(k * (2 * radius - np.linalg.norm(l)) * np.outer(l, l) / np.linalg.norm(l) for l in bonds) / volume
+
+        def response(D):
+            out = sigma * D.sum()
+            for l in bonds:
+                length = np.linalg.norm(l)
+                n, f = l / length, k * (2 * radius - length)
+                nDn = (D * n * n).sum()
+                out = out + length * np.outer(n, n) * ((k * length + f) * nDn - f * (D[:, None] + D[None, :])) / volume
+            return out
+
+        vol, dev = response(np.array([1.0, 1.0, 1.0])), response(np.array([1.0, 0.0, -1.0]))
+        k_star = k / (2 * radius)
+        return {"B": np.trace(vol) / 9 / k_star, "A1": np.trace(dev) / (3 * 3 ** 0.5) / k_star,
+                "A2": 3 ** 0.5 / 2 * (vol[0, 0] - vol[2, 2]) / 3 / k_star, "G": (dev[0, 0] - dev[2, 2]) / 2 / k_star}
+
+    FCC_HALF_SHELL = [np.array(v) / 2 ** 0.5 for v in ((0, 1, 1), (0, 1, -1), (1, 0, 1), (-1, 0, 1), (1, 1, 0), (1, -1, 0))]
+    BCC_HALF_SHELL = [np.array(v) / 3 ** 0.5 for v in ((1, 1, 1), (1, 1, -1), (1, -1, 1), (1, -1, -1))]
+
+    def test_prestrained_fcc_has_the_exact_nonzero_cross_moduli(self):
+        out = json.loads(veridem("moduli", "--lattice", "fcc", "--overlap", "0.05", "--prestrain", "0.02", "--route", "hessian",
+                                 "--json").stdout)
+        exact = self.prestrained_exact(self.FCC_HALF_SHELL, 2 ** -0.5, 0.05, 0.02)
+        self.assertEqual(out["unstable_modes"], 0)
+        self.assertIn("pre-strained", out["source"])
+        # A1 and A2 differ by ~0.008 k*: a swap fails by 1e7 tolerances
+        self.assertGreater(abs(exact["A1"] - exact["A2"]), 1e-3)
+        for key in ("B", "A1", "A2", "G"):
+            # double round-off amplified by L / delta0 (test_prestrained_lattice.cpp: errors ~1e-15 k*)
+            self.assertAlmostEqual(out[key], exact[key], delta=1e-10, msg=key)
+
+    def test_bcc_is_reported_unstable_with_its_exact_moduli(self):
+        out = json.loads(veridem("moduli", "--lattice", "bcc", "--overlap", "0.01", "--route", "hessian", "--json").stdout)
+        exact = self.prestrained_exact(self.BCC_HALF_SHELL, 4 / (3 * 3 ** 0.5), 0.01, 0.0)
+        self.assertEqual(out["unstable_modes"], 6 * (3 - 1))  # reference/lattice_modes.hpp, n = 3 cubes
+        self.assertLess(out["G"], 0)  # C11 - C12 = -2 p0
+        for key in ("B", "A1", "A2", "G"):
+            self.assertAlmostEqual(out[key], exact[key], delta=1e-10, msg=key)
+
+    def test_hcp_hessian_route_gives_the_bulk_modulus_of_close_packing(self):
+        out = json.loads(veridem("moduli", "--lattice", "hcp", "--overlap", "0.01", "--route", "hessian", "--json").stdout)
+        self.assertEqual(out["unstable_modes"], 0)
+        self.assertEqual(out["contacts"], 6 * out["particles"])
+        self.assertAlmostEqual(out["B"], self.fcc_exact(0.01)["B"], delta=1e-10)  # same radial sums as FCC
+        self.assertAlmostEqual(out["A1"], 0.0, delta=1e-10)
+        self.assertAlmostEqual(out["A2"], 0.0, delta=1e-10)
+
     def test_bad_requests_are_named(self):
         r = veridem("moduli", "--lattice", "fcc", "--overlap", "0.7", check=False)
         self.assertEqual(r.returncode, 2)

@@ -15,9 +15,11 @@
 // measured ||u||.
 #include "veridem/contact/model.hpp"
 #include "veridem/moduli/linear_response.hpp"
+#include "veridem/moduli/probe.hpp"
 #include "veridem/protocol/hcp_lattice.hpp"
 
 #include "reference/hcp_lattice_moduli.hpp"
+#include "support/packing.hpp"
 #include "support/precisions.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -119,6 +121,61 @@ TYPED_TEST(HcpLattice, HessianRouteGivesTheRelaxedClosedForms) {
                 std::string(precision_name<T>()).c_str(), relative, double(exact.relaxed.G) / k_star, double(exact.affine.G) / k_star,
                 double(exact.relaxed.B) / k_star, worst, worst / tolerance, u_error, u_error * std::sqrt(3 * n) / u_bound, u_size);
   }
+}
+
+// The probe route on HCP: the deviatoric step must relax (the B sublattice
+// shifts) and the relaxed G must equal the closed form.  From probes at +-e:
+//   M(+-e) = M_t +- c1 e + c2 e^2 + ...,  so  mean(+-e) = M_t + c2 e^2,
+// with |c2 e^2| <= |M_t| (e / e_c)^2, e_c = delta0 / d the strain at which a
+// contact would open (the series' radius), 1e-8 |M_t| at e = 1e-6, delta0/d
+// ~ 0.01; plus the relaxation error of each probe, 2 tau |sigma| / e
+// (test_probe_route.cpp).  B and A2 come from the volumetric step, which
+// relaxes nothing (0 steps, asserted): there the secant is exact affine and
+// its O(e) term is c1 e <= |M_t| e / e_c.  Double with the paper's damped
+// relaxation, float128 with FIRE (tau scaled to its precision).
+template <class T> void check_probe_on_hcp(const T& tau, RelaxationMethod method) {
+  const T e = T(1) / 1000000, overlap = T(2) * radius<T>() / 100;
+  const System<T> s = hcp_lattice(3, radius<T>(), overlap, T(2000));
+  const auto exact = reference::hcp_lattice_moduli(R(radius<T>()), R(stiffness<T>()), R(overlap)).relaxed;
+  const auto probe = [&](const T& amplitude) {
+    return probe_moduli<testing::PaperModel>(s, testing::paper_params<T>(), testing::paper_time_step<T>(),
+                                             ProbeSettings<T>{amplitude, {tau, T(1) / 100, method}});
+  };
+  const ProbeResult<T> plus = probe(e), minus = probe(-e);
+  for (const ProbeResult<T>* p : {&plus, &minus}) {
+    ASSERT_TRUE(p->relaxed());
+    EXPECT_EQ(p->base_relaxation.steps, 0u);
+    EXPECT_EQ(p->modes[0].relaxation.steps, 0u) << "the volumetric step relaxes nothing";
+    EXPECT_GT(p->modes[1].relaxation.steps, 0u) << "the deviatoric step must relax";
+    EXPECT_EQ(p->modes[0].opened + p->modes[0].closed + p->modes[1].opened + p->modes[1].closed, 0u);
+  }
+  const double d = double(2 * radius<T>() - overlap), e_c = double(overlap) / d, x = double(e) / e_c;
+  const double relaxation = 2 * double(tau) * double(plus.base_stress.norm()) / double(e);
+  const double k_star = double(stiffness<T>()) / (2 * double(radius<T>()));
+  const std::array<double, 4> mean = {double((plus.moduli.B + minus.moduli.B) / 2), double((plus.moduli.A1 + minus.moduli.A1) / 2),
+                                      double((plus.moduli.A2 + minus.moduli.A2) / 2), double((plus.moduli.G + minus.moduli.G) / 2)};
+  const std::array<double, 4> tangent = {double(exact.B), double(exact.A1), double(exact.A2), double(exact.G)};
+  const char* names[] = {"B", "A1", "A2", "G"};
+  for (int m = 0; m < 4; ++m) {
+    const double tolerance = double(exact.B) * x * x + relaxation;  // |M_t| <= B here (B > G > |A1|, |A2|)
+    EXPECT_NEAR(mean[m], tangent[m], tolerance) << names[m];
+    std::printf("[measured] %s hcp probe %s: mean(+-e) %.10f  exact %.10f  (k*), |diff| %.2g of the tolerance %.2g k*\n",
+                std::string(precision_name<T>()).c_str(), names[m], mean[m] / k_star, tangent[m] / k_star,
+                std::abs(mean[m] - tangent[m]) / tolerance, tolerance / k_star);
+  }
+  // the relaxation matters: the affine G is 100 tolerances away
+  const auto affine = reference::hcp_lattice_moduli(R(radius<T>()), R(stiffness<T>()), R(overlap)).affine;
+  EXPECT_GT(double(affine.G - exact.G), 100 * (double(exact.B) * x * x + relaxation));
+  // B and A2 from the unrelaxed volumetric step: each probe within c1 e of the tangent
+  for (const ProbeResult<T>* p : {&plus, &minus}) {
+    EXPECT_NEAR(double(p->moduli.B), double(exact.B), double(exact.B) * x);
+    EXPECT_NEAR(double(p->moduli.A2), double(exact.A2), double(exact.B) * x);
+  }
+}
+
+TEST(HcpProbe, DampedProbeRelaxesToTheClosedFormsInDouble) { check_probe_on_hcp<double>(1e-10, RelaxationMethod::damped); }
+TEST(HcpProbe, FireProbeRelaxesToTheClosedFormsInFloat128) {
+  check_probe_on_hcp<float128>(float128(1e-20), RelaxationMethod::fire);
 }
 
 }  // namespace

@@ -39,13 +39,15 @@ TYPED_TEST(ProbeLattice, MatchesTheExactStrainedLattice) {
   using T = TypeParam;
   using R = bin50;
   const T radius = T(1) / 1000, k = T(100000000), e = T(1) / 1000000;
-  for (LatticeKind kind : {LatticeKind::fcc, LatticeKind::simple_cubic})
+  for (LatticeKind kind : {LatticeKind::fcc, LatticeKind::simple_cubic, LatticeKind::bcc})
     for (const char* relative : {"1e-4", "1e-3", "1e-2"}) {
       const T delta0 = from_decimal<T>(relative) * 2 * radius;
       const System<T> lattice = cubic_lattice(kind, 3, radius, delta0, T(2000));
       const ProbeSettings<T> settings{e, {T(1) / 1000000000, T(1) / 1000}};
       const ProbeResult<T> p = probe_moduli<PaperModel>(lattice, testing::paper_params<T>(), testing::paper_time_step<T>(), settings);
-      const auto ref_kind = kind == LatticeKind::fcc ? reference::CubicLattice::fcc : reference::CubicLattice::simple_cubic;
+      const auto ref_kind = kind == LatticeKind::fcc   ? reference::CubicLattice::fcc
+                            : kind == LatticeKind::bcc ? reference::CubicLattice::bcc
+                                                       : reference::CubicLattice::simple_cubic;
       const auto sigma0 = reference::strained_lattice_stress<R>(ref_kind, R(radius), R(k), R(delta0), R(0), {R(0), R(0), R(0)});
       const double L = double(lattice.box.edges().x());
       const double bound = 16 * double(std::numeric_limits<T>::epsilon()) * (L / double(delta0)) * double(sigma0[0][0]) / double(e);
@@ -60,7 +62,7 @@ TYPED_TEST(ProbeLattice, MatchesTheExactStrainedLattice) {
           for (int b = 0; b < 3; ++b) {
             const double exact = double((sigma[a][b] - sigma0[a][b]) / R(e));
             EXPECT_NEAR(double(m.d_stress(a, b)), exact, bound)
-                << (kind == LatticeKind::fcc ? "fcc" : "sc") << " overlap " << relative << " " << probe_mode_name(mode)
+                << (kind == LatticeKind::fcc ? "fcc" : kind == LatticeKind::bcc ? "bcc" : "sc") << " overlap " << relative << " " << probe_mode_name(mode)
                 << " component " << a << b;
           }
       }

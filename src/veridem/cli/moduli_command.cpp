@@ -1,4 +1,4 @@
-// veridem moduli STATE.h5 | --lattice fcc|sc: the four moduli of eq. (3),
+// veridem moduli STATE.h5 | --lattice fcc|bcc|hcp|sc: the four moduli of eq. (3),
 // normalised by k* = k / (2 <r>).
 #include "veridem/cli/commands.hpp"
 #include "veridem/moduli/measure.hpp"
@@ -61,11 +61,17 @@ Command add_moduli_command(CLI::App& app) {
   c->footer("Examples:\n"
             "  veridem moduli default.h5                       the last state of a run, probe route\n"
             "  veridem moduli default.h5 --stage 4_relax --route hessian --json\n"
-            "  veridem moduli --lattice fcc --overlap 0.01 --precision float128 --json");
+            "  veridem moduli --lattice fcc --overlap 0.01 --precision float128 --json\n"
+            "  veridem moduli --lattice fcc --overlap 0.05 --prestrain 0.02 --route hessian");
   c->add_option("state", q.state_file, "A veridem run file (HDF5)")->check(CLI::ExistingFile);
   c->add_option("--stage", q.stage, "Which stage's final state (default: the last)");
-  c->add_option("--lattice", q.lattice, "Build an ideal lattice of spheres of radius 1 mm instead: fcc or sc")
-      ->check(CLI::IsMember({"fcc", "sc"}));
+  c->add_option("--lattice", q.lattice, "Build an ideal lattice of spheres of radius 1 mm instead: fcc, bcc, hcp (ideal c/a, "
+                                        "c along z; --cells >= 3) or sc (bcc and sc are unstable with these contacts: the "
+                                        "Hessian route counts the modes)")
+      ->check(CLI::IsMember({"fcc", "bcc", "hcp", "sc"}));
+  c->add_option("--prestrain", q.prestrain, "Lattice: a pure-shear box strain -s (1, 0, -1) (x compressed for s > 0) before "
+                                            "measuring, an anisotropic state with A1 != A2 != 0")
+      ->capture_default_str();
   c->add_option("--overlap", q.overlap, "Lattice contact overlap / diameter")->capture_default_str();
   c->add_option("--cells", q.cells, "Lattice cubes per edge")->capture_default_str()->check(CLI::Range(1, 50));
   add_precision_option(*c, q.precision, "Precision of a lattice (a state is measured in its file's precision)");
@@ -80,7 +86,7 @@ Command add_moduli_command(CLI::App& app) {
   c->add_flag("--json", a->json, "Print one JSON object (keys B, A1, A2, G, ...)");
   return [a, c]() {
     if (a->request.state_file.empty() == a->request.lattice.empty()) {
-      std::fprintf(stderr, "veridem moduli: give either a state file or --lattice fcc|sc\n");
+      std::fprintf(stderr, "veridem moduli: give either a state file or --lattice fcc|bcc|hcp|sc\n");
       return 2;
     }
     a->request.route = a->route == "hessian" ? ModuliRoute::hessian : ModuliRoute::probe;

@@ -17,10 +17,11 @@ enum class ModuliRoute { probe, hessian };
 struct ModuliRequest {
   // Either a saved state (a run file and one of its stages; empty: the last) ...
   std::string state_file, stage;
-  // ... or a lattice: "fcc" or "sc" of spheres of radius 1 mm (paper's k, gamma, gamma_b
-  // and density), each contact overlapping by overlap * 2 R.
-  std::string lattice, overlap = "0.01";
-  int cells = 3;                   // lattice cubes per edge
+  // ... or a lattice: "fcc", "bcc", "hcp" or "sc" of spheres of radius 1 mm (paper's k, gamma, gamma_b
+  // and density), each contact overlapping by overlap * 2 R, then pre-strained by the
+  // pure-shear box strain -prestrain (1, 0, -1) (protocol/lattice.hpp).
+  std::string lattice, overlap = "0.01", prestrain = "0";
+  int cells = 3;                   // lattice cubes (hcp: orthorhombic cells a x sqrt3 a x c) per edge
   Precision precision = Precision::double_;  // lattices only; a state is measured in its file's precision
   ModuliRoute route = ModuliRoute::probe;
   bool ldlt_only = false;  // Hessian route: solve by the full-precision LDL^T alone (moduli/stiffness_solve.hpp)

@@ -8,6 +8,7 @@
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/measure.hpp"
 #include "veridem/moduli/probe.hpp"
+#include "veridem/protocol/hcp_lattice.hpp"
 #include "veridem/protocol/lattice.hpp"
 #include "veridem/scene/model_params.hpp"
 
@@ -91,20 +92,28 @@ template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const
 
 // An ideal lattice of the paper's spheres and contacts (<r> = 1 mm).
 template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
+  using std::abs;
   using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
-  LatticeKind kind;
+  LatticeKind kind = LatticeKind::fcc;
   if (q.lattice == "fcc") kind = LatticeKind::fcc;
   else if (q.lattice == "sc") kind = LatticeKind::simple_cubic;
-  else throw std::invalid_argument("--lattice must be fcc or sc, not '" + q.lattice + "'");
+  else if (q.lattice == "bcc") kind = LatticeKind::bcc;
+  else if (q.lattice != "hcp") throw std::invalid_argument("--lattice must be fcc, bcc, hcp or sc, not '" + q.lattice + "'");
   const T overlap = decimal_option<T>(q.overlap, "", "--overlap");
   if (!(overlap > 0) || !(overlap < T(1) / 2)) throw std::invalid_argument("--overlap must lie in (0, 0.5): delta / (2 R)");
   const T radius = T(1) / 1000, k = T(100000000), gamma = T(1), gamma_b = T(1) / 10, density = T(2000);
   const T m = sphere_volume(radius) * density;
-  ModuliInput<Paper, T> in{cubic_lattice(kind, q.cells, radius, overlap * 2 * radius, density),
+  const T shear = decimal_option<T>(q.prestrain, "0", "--prestrain");
+  if (!(abs(shear) < T(1) / 10)) throw std::invalid_argument("--prestrain must lie in (-0.1, 0.1)");
+  System<T> lattice = q.lattice == "hcp" ? hcp_lattice(q.cells, radius, overlap * 2 * radius, density)
+                                         : cubic_lattice(kind, q.cells, radius, overlap * 2 * radius, density);
+  ModuliInput<Paper, T> in{prestrained_lattice(std::move(lattice), Vec3<T>(-shear, T(0), shear)),
                            make_params<Paper>(k, gamma, gamma_b), contact_duration(reduced_mass(m, m), k, gamma) / 50,
                            k / (2 * radius), probe_settings<T>(q, ProbeSpec{})};
   ModuliReport r = measure(in, q.route, q.ldlt_only);
-  r.source = q.lattice + " lattice, overlap " + q.overlap + " of the diameter, " + std::to_string(q.cells) + "^3 cubes";
+  r.source = q.lattice + " lattice, overlap " + q.overlap + " of the diameter, " + std::to_string(q.cells) +
+             (q.lattice == "hcp" ? "^3 orthorhombic cells" : "^3 cubes");
+  if (shear != 0) r.source += ", pre-strained by -" + q.prestrain + " (1, 0, -1)";
   return r;
 }
 
@@ -128,7 +137,7 @@ template <class T> ModuliReport measure_state(const ModuliRequest& q) {
 
 template <class T> ModuliReport measure_moduli_in(const ModuliRequest& request) {
   if (!request.lattice.empty()) return detail::measure_lattice<T>(request);
-  if (request.state_file.empty()) throw std::invalid_argument("give a state file or --lattice fcc|sc");
+  if (request.state_file.empty()) throw std::invalid_argument("give a state file or --lattice fcc|bcc|hcp|sc");
   return detail::measure_state<T>(request);
 }
 
