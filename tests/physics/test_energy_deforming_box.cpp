@@ -37,7 +37,10 @@
 // balances are held to the same order window [1.8, 2.2].  Likewise the
 // splitting term (h/4)(K_n - K_0) is ~Edot h ~ 1e-5 of the kinetic energy:
 // it is included for the derivation's sake and printed; at these rates it is
-// below the residual's resolution (raw and corrected orders agree).
+// below the residual's resolution (raw and corrected orders agree).  Checked
+// by hand at 10-25 times the compression rate (0.02 and 0.05 over the run,
+// 2026-12-16): with the derived sign the order is 2.000-2.010 against raw
+// 2.014-2.036, with the opposite sign 2.029-2.070.
 //
 // Settings: a persistent jittered FCC packing (physics_support.hpp; the
 // test asserts the contact count stays 6N), a box strain of 2e-3 over the
