@@ -15,14 +15,14 @@ add_library(veridem_core STATIC
   veridem/io/h5_file.cpp
   veridem/protocol/progress.cpp
   veridem/protocol/run_scene.cpp
-  veridem/protocol/collide.cpp
-  veridem/moduli/measure.cpp
+  veridem/app/collide.cpp
+  veridem/app/measure.cpp
   veridem/export/lammps_deck.cpp
-  veridem/instantiate/run_float.cpp
-  veridem/instantiate/run_double.cpp
-  veridem/instantiate/run_long_double.cpp
-  veridem/instantiate/run_float128.cpp
-  veridem/instantiate/run_bin50.cpp
+  veridem/app/run_float.cpp
+  veridem/app/run_double.cpp
+  veridem/app/run_long_double.cpp
+  veridem/app/run_float128.cpp
+  veridem/app/run_bin50.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(veridem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(veridem_core PUBLIC veridem_flags Eigen3::Eigen Boost::headers HDF5::HDF5

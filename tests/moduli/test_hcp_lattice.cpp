@@ -1,4 +1,4 @@
-// The Hessian route on the ideal HCP lattice (protocol/hcp_lattice.hpp)
+// The Hessian route on the ideal HCP lattice (lattice/hcp_lattice.hpp)
 // against reference/hcp_lattice_moduli.hpp: the first lattice whose
 // relaxation is not zero.  B, A1 = A2 = 0 are affine; G relaxes by the
 // uniform shift w of the B sublattice against A, (H1)-(H3), which the
@@ -16,7 +16,7 @@
 #include "veridem/contact/model.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
-#include "veridem/protocol/hcp_lattice.hpp"
+#include "veridem/lattice/hcp_lattice.hpp"
 
 #include "reference/hcp_lattice_moduli.hpp"
 #include "support/packing.hpp"

@@ -35,7 +35,7 @@
 #include "veridem/contact/effects/linear_spring.hpp"
 #include "veridem/contact/model.hpp"
 #include "veridem/moduli/linear_response.hpp"
-#include "veridem/protocol/lattice.hpp"
+#include "veridem/lattice/lattice.hpp"
 
 #include "reference/lattice_elastic_constants.hpp"
 #include "reference/lattice_modes.hpp"

@@ -33,7 +33,7 @@
 #include "veridem/contact/model.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
-#include "veridem/protocol/lattice.hpp"
+#include "veridem/lattice/lattice.hpp"
 
 #include "reference/lattice_modes.hpp"
 #include "reference/prestrained_lattice_moduli.hpp"

@@ -7,7 +7,7 @@
 #include "support/precisions.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
-#include "veridem/protocol/lattice.hpp"
+#include "veridem/lattice/lattice.hpp"
 
 #include <gtest/gtest.h>
 

@@ -45,7 +45,7 @@
 
 #include "reference/collision_inputs.hpp"
 #include "reference/two_body_collision.hpp"
-#include "veridem/protocol/collide.hpp"
+#include "veridem/app/collide.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // next to the exact solution from reference/.
 #include "reference/two_body_collision.hpp"
 #include "veridem/cli/commands.hpp"
-#include "veridem/protocol/collide.hpp"
+#include "veridem/app/collide.hpp"
 
 #include <cstdio>
 #include <memory>

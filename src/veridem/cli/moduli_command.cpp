@@ -1,7 +1,7 @@
 // veridem moduli STATE.h5 | --lattice fcc|bcc|hcp|sc: the four moduli of eq. (3),
 // normalised by k* = k / (2 <r>).
 #include "veridem/cli/commands.hpp"
-#include "veridem/moduli/measure.hpp"
+#include "veridem/app/measure.hpp"
 
 #include <cstdio>
 #include <memory>

@@ -4,7 +4,6 @@
 
 #include "veridem/protocol/stage_schedule.hpp"
 #include "veridem/protocol/starting_point.hpp"
-#include "veridem/scene/model_params.hpp"
 #include "veridem/version.hpp"
 
 #include <algorithm>
@@ -211,9 +210,7 @@ std::string json_file(const Scene& scene, const System<double>& s, double dt, do
 
 LammpsDeck lammps_deck(const Scene& scene) {
   refuse_unexportable(scene);
-  const Start<double> start = with_model(scene.model_index, [&]<class M>() {
-    return starting_point<M, double>(scene, model_params<M, double>(scene));
-  });
+  const Start<double> start = starting_point<double>(scene);
   const std::vector<LammpsStage> stages = lammps_stages(scene, start.system, start.dt);
   return {input_deck(scene, start.system, start.dt, stages), data_file(scene, start.system),
           masses_file(start.system.particles), json_file(scene, start.system, start.dt, start.k_star, stages)};

@@ -9,7 +9,7 @@
 #include "reference/real.hpp"
 #include "veridem/golden/families.hpp"
 #include "veridem/golden/scene_text.hpp"
-#include "veridem/protocol/lattice.hpp"
+#include "veridem/lattice/lattice.hpp"
 
 namespace veridem::golden {
 namespace {

@@ -38,7 +38,7 @@ struct RunOptions {
 
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
 
-// One per precision, in src/veridem/instantiate/run_<precision>.cpp.
+// One per precision, in src/veridem/app/run_<precision>.cpp.
 template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions& options);
 
 }  // namespace veridem

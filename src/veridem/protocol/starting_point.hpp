@@ -7,6 +7,7 @@
 #include "veridem/io/golden_state_reader.hpp"
 #include "veridem/io/state_reader.hpp"
 #include "veridem/protocol/initial_state.hpp"
+#include "veridem/scene/model_params.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -102,6 +103,11 @@ template <class M, class T> Start<T> starting_point(const Scene& scene, const ty
   s.dt = time_step<M>(scene, s.system.particles, params, "the scene");
   s.k_star = stress_unit<M>(params, nominal_mean_radius(scene, s.system.particles));
   return s;
+}
+
+// The same for the scene's own model (chosen when it loaded).
+template <class T> Start<T> starting_point(const Scene& scene) {
+  return with_model(scene.model_index, [&]<class M>() { return starting_point<M, T>(scene, model_params<M, T>(scene)); });
 }
 
 }  // namespace veridem

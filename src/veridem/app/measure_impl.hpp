@@ -6,10 +6,10 @@
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/io/state_reader.hpp"
 #include "veridem/moduli/linear_response.hpp"
-#include "veridem/moduli/measure.hpp"
+#include "veridem/app/measure.hpp"
 #include "veridem/moduli/probe.hpp"
-#include "veridem/protocol/hcp_lattice.hpp"
-#include "veridem/protocol/lattice.hpp"
+#include "veridem/lattice/hcp_lattice.hpp"
+#include "veridem/lattice/lattice.hpp"
 #include "veridem/scene/model_params.hpp"
 
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "veridem/moduli/measure.hpp"
+#include "veridem/app/measure.hpp"
 
 #include "veridem/io/state_reader.hpp"
 

@@ -1,7 +1,7 @@
 // The precision-generic entry points in float128 (one translation unit per
 // precision keeps compile time and memory per unit small).
-#include "veridem/moduli/measure_impl.hpp"
-#include "veridem/protocol/collide_impl.hpp"
+#include "veridem/app/measure_impl.hpp"
+#include "veridem/app/collide_impl.hpp"
 #include "veridem/protocol/run_scene_impl.hpp"
 
 namespace veridem {

@@ -3,7 +3,7 @@
 
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
-#include "veridem/protocol/collide.hpp"
+#include "veridem/app/collide.hpp"
 #include "veridem/protocol/collision.hpp"
 
 #include <stdexcept>

@@ -19,7 +19,7 @@ struct ModuliRequest {
   std::string state_file, stage;
   // ... or a lattice: "fcc", "bcc", "hcp" or "sc" of spheres of radius 1 mm (paper's k, gamma, gamma_b
   // and density), each contact overlapping by overlap * 2 R, then pre-strained by the
-  // pure-shear box strain -prestrain (1, 0, -1) (protocol/lattice.hpp).
+  // pure-shear box strain -prestrain (1, 0, -1) (lattice/lattice.hpp).
   std::string lattice, overlap = "0.01", prestrain = "0";
   int cells = 3;                   // lattice cubes (hcp: orthorhombic cells a x sqrt3 a x c) per edge
   Precision precision = Precision::double_;  // lattices only; a state is measured in its file's precision

@@ -1,4 +1,4 @@
-#include "veridem/protocol/collide.hpp"
+#include "veridem/app/collide.hpp"
 
 namespace veridem {
 
