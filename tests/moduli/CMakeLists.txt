@@ -9,7 +9,8 @@ function(veridem_moduli_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-veridem_moduli_test(hessian_tests test_lattice.cpp test_hessian_route.cpp test_prestrained_lattice.cpp test_hcp_lattice.cpp)
+veridem_moduli_test(hessian_tests test_lattice.cpp test_hessian_route.cpp test_prestrained_lattice.cpp test_hcp_lattice.cpp
+                    test_hertz_lattice.cpp)
 
 # The probe tests share one relaxed random packing, made once per test run by
 # `veridem run` (the fixture moduli_packing), so each test process reads it
