@@ -1,25 +1,13 @@
 #include "veridem/golden/prepared_state.hpp"
 
-#include "veridem/protocol/starting_point.hpp"
-#include "veridem/scene/model_params.hpp"
+#include "veridem/protocol/run_stages.hpp"
 
 namespace veridem::golden {
 
 std::vector<StageRecord<double>> scene_records(const std::string& scene_text, const std::string& name) {
   const Scene scene = parse_scene(scene_text, name);
-  return with_model(scene.model_index, [&]<class M>() {
-    const auto params = model_params<M, double>(scene);
-    Start<double> start = starting_point<M, double>(scene, params);
-    Simulation<M, double> sim(std::move(start.system), params, start.dt);
-    Progress quiet(false);
-    const ProbeSettings<double> probes{scene.probes.amplitude.as<double>(),
-                                       {scene.probes.unbalanced_force.as<double>(), scene.probes.max_duration.as<double>(),
-                                        relaxation_method(scene.probes.relaxation, name + ": [probes] relaxation")}};
-    StageRunner<M, double> runner(sim, scene.output.sample_every, probes, quiet);
-    std::vector<StageRecord<double>> records;
-    for (std::size_t i = 0; i < scene.stages.size(); ++i) records.push_back(runner.run(scene.stages[i], i + 1));
-    return records;
-  });
+  Progress quiet(false);
+  return with_model(scene.model_index, [&]<class M>() { return run_stages<M, double>(scene, quiet).records; });
 }
 
 System<double> prepared_state(const std::string& scene_text, const std::string& name) {

@@ -5,9 +5,7 @@
 #include "veridem/io/run_writer.hpp"
 #include "veridem/observables/snapshot_fields.hpp"
 #include "veridem/protocol/run_scene.hpp"
-#include "veridem/protocol/stages.hpp"
-#include "veridem/protocol/starting_point.hpp"
-#include "veridem/scene/model_params.hpp"
+#include "veridem/protocol/run_stages.hpp"
 
 namespace veridem {
 
@@ -22,17 +20,10 @@ template <class T> Snapshot<double> to_double(const Snapshot<T>& s) {
 }
 
 template <class M, class T> RunSummary run_model(const Scene& scene, const RunOptions& options) {
-  const auto params = model_params<M, T>(scene);
-  Start<T> start = starting_point<M, T>(scene, params);
-  const T dt = start.dt, k_star = start.k_star;
-  Simulation<M, T> sim(std::move(start.system), params, dt);
   Progress progress(options.progress);
-  const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
-                                {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),
-                                 relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")}};
-  StageRunner<M, T> runner(sim, scene.output.sample_every, probes, progress);
-  std::vector<StageRecord<T>> records;
-  for (std::size_t i = 0; i < scene.stages.size(); ++i) records.push_back(runner.run(scene.stages[i], i + 1));
+  const StagedRun<T> run = run_stages<M, T>(scene, progress);
+  const std::vector<StageRecord<T>>& records = run.records;
+  const T dt = run.dt, k_star = run.k_star;
   if (!options.output_file.empty()) write_run(options.output_file, scene, records, dt, k_star);
   RunSummary summary{double(dt), double(k_star), {}};
   auto doubles = [](const Moduli<T>& m) { return std::array<double, 4>{double(m.B), double(m.A1), double(m.A2), double(m.G)}; };

@@ -343,6 +343,10 @@ void read_stages(const Reader& r, const toml::node& node, Scene& scene) {
   }
 }
 
+std::string no_contact_time(std::string_view spring) {
+  return "'tc_divisor': " + std::string(spring) + " has no overlap-independent contact time; give 'seconds'";
+}
+
 // The lightest pair sets the time scale (contact/time_step.hpp): checked here
 // in double when the particles are in the scene, else when the run starts.
 void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at, Scene& scene) {
@@ -364,8 +368,7 @@ void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at
   if (scene.start) {  // the particles are in the state file: checked when the run starts
     if (divisor) with_model(scene.model_index, [&]<class M>() {
         if (!M::contact_law::template constant_stiffness<double>(model_params<M, double>(scene).contact))
-          r.fail(where, "'tc_divisor': " + std::string(M::contact_law::spring::name) +
-                            " has no overlap-independent contact time; give 'seconds'");
+          r.fail(where, no_contact_time(M::contact_law::spring::name));
       });
     return;
   }
@@ -380,8 +383,7 @@ void read_time_step(const Reader& r, const toml::table& t, const SourcePlace& at
     switch (step.problem) {
       case TimeStepProblem::none: return;
       case TimeStepProblem::no_constant_stiffness:
-        r.fail(where, "'tc_divisor': " + std::string(M::contact_law::spring::name) +
-                          " has no overlap-independent contact time; give 'seconds'");
+        r.fail(where, no_contact_time(M::contact_law::spring::name));
       case TimeStepProblem::overdamped:
         r.fail(where, "'tc_divisor': the smallest pair is over-damped, so it has no contact time; give 'seconds'");
       case TimeStepProblem::unstable:
