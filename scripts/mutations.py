@@ -342,3 +342,11 @@ MUTATIONS = [
       "s.box.strain_rate.cwiseAbs().maxCoeff()", "s.box.strain_rate.maxCoeff()",
       "the inertial number from the signed largest rate: zero or negative under compression"),
 ]
+
+# Not bugs: checks of the script's own plumbing, loaded only with --selftest
+# (e.g. `--selftest --only selftest-does-not-compile`); never part of the ratio's catalogue.
+SELFTEST = [
+    m("selftest-does-not-compile", "selftest", V + "scene/load_scene.cpp",
+      "n.value > 0 && n.value < 1", "n.value > 0 && n.value < 1 +",
+      "a deliberate syntax error: must come out did-not-compile and stay out of the ratio"),
+]
