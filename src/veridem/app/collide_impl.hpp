@@ -4,39 +4,24 @@
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/app/collide.hpp"
+#include "veridem/app/decimal_option.hpp"
 #include "veridem/protocol/collision.hpp"
 
 #include <stdexcept>
 
 namespace veridem {
 
-namespace detail {
-template <class T> T positive_option(const std::string& text, const char* option, bool zero_allowed) {
-  T value;
-  try {
-    value = from_decimal<T>(text);
-  } catch (const std::exception&) {
-    throw std::invalid_argument(std::string(option) + ": '" + text + "' is not a number");
-  }
-  if (!(zero_allowed ? value >= 0 : value > 0) || !boost::math::isfinite(value))
-    throw std::invalid_argument(std::string(option) + " = " + text + (zero_allowed ? " must be >= 0" : " must be > 0"));
-  return value;
-}
-
-}  // namespace detail
-
 template <class T> CollideResult collide_in(const CollideInput& in) {
-  using detail::positive_option;
   using std::sqrt;
   CollisionSetup<T> c;
-  c.r1 = positive_option<T>(in.r1, "--r1", false);
-  c.r2 = positive_option<T>(in.r2, "--r2", false);
-  const T k = positive_option<T>(in.k, "--k", false);
-  const T gamma = positive_option<T>(in.gamma, "--gamma", true);
-  const T gamma_b = positive_option<T>(in.gamma_b, "--gamma-b", true);
-  const T rho = positive_option<T>(in.rho, "--rho", false);
-  const T v0 = positive_option<T>(in.v0, "--v0", false);
-  const T divisor = positive_option<T>(in.dt_divisor, "--dt-frac", false);
+  c.r1 = decimal_option<T>(in.r1, "--r1", OptionRange::positive);
+  c.r2 = decimal_option<T>(in.r2, "--r2", OptionRange::positive);
+  const T k = decimal_option<T>(in.k, "--k", OptionRange::positive);
+  const T gamma = decimal_option<T>(in.gamma, "--gamma", OptionRange::non_negative);
+  const T gamma_b = decimal_option<T>(in.gamma_b, "--gamma-b", OptionRange::non_negative);
+  const T rho = decimal_option<T>(in.rho, "--rho", OptionRange::positive);
+  const T v0 = decimal_option<T>(in.v0, "--v0", OptionRange::positive);
+  const T divisor = decimal_option<T>(in.dt_divisor, "--dt-frac", OptionRange::positive);
   if (in.end != "overlap" && in.end != "force") throw std::invalid_argument("--end must be 'overlap' or 'force', not '" + in.end + "'");
   c.m1 = sphere_volume(c.r1) * rho;
   c.m2 = sphere_volume(c.r2) * rho;

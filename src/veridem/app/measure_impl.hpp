@@ -6,6 +6,7 @@
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/io/state_reader.hpp"
 #include "veridem/moduli/linear_response.hpp"
+#include "veridem/app/decimal_option.hpp"
 #include "veridem/app/measure.hpp"
 #include "veridem/moduli/probe.hpp"
 #include "veridem/lattice/hcp_lattice.hpp"
@@ -19,13 +20,9 @@ namespace veridem {
 
 namespace detail {
 
-template <class T> T decimal_option(const std::string& text, const std::string& fallback, const char* option) {
-  const std::string& chosen = text.empty() ? fallback : text;
-  try {
-    return from_decimal<T>(chosen);
-  } catch (const std::exception&) {
-    throw std::invalid_argument(std::string(option) + ": '" + chosen + "' is not a number");
-  }
+// The option's text, or the fallback when the option was not given.
+inline std::string given_or(const std::string& text, const std::string& fallback) {
+  return text.empty() ? fallback : text;
 }
 
 inline double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -83,9 +80,9 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
 }
 
 template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const ProbeSpec& defaults) {
-  return {decimal_option<T>(q.amplitude, defaults.amplitude.decimal, "--amplitude"),
-          {decimal_option<T>(q.unbalanced_force, defaults.unbalanced_force.decimal, "--unbalanced-force"),
-           decimal_option<T>(q.max_duration, defaults.max_duration.decimal, "--max-duration"),
+  return {decimal_option<T>(given_or(q.amplitude, defaults.amplitude.decimal), "--amplitude"),
+          {decimal_option<T>(given_or(q.unbalanced_force, defaults.unbalanced_force.decimal), "--unbalanced-force"),
+           decimal_option<T>(given_or(q.max_duration, defaults.max_duration.decimal), "--max-duration"),
            q.relaxation.empty() ? relaxation_method(defaults.relaxation, "[probes] relaxation")
                                 : relaxation_method(q.relaxation, "--relaxation")}};
 }
@@ -99,11 +96,11 @@ template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
   else if (q.lattice == "sc") kind = LatticeKind::simple_cubic;
   else if (q.lattice == "bcc") kind = LatticeKind::bcc;
   else if (q.lattice != "hcp") throw std::invalid_argument("--lattice must be fcc, bcc, hcp or sc, not '" + q.lattice + "'");
-  const T overlap = decimal_option<T>(q.overlap, "", "--overlap");
+  const T overlap = decimal_option<T>(q.overlap, "--overlap");
   if (!(overlap > 0) || !(overlap < T(1) / 2)) throw std::invalid_argument("--overlap must lie in (0, 0.5): delta / (2 R)");
   const T radius = T(1) / 1000, k = T(100000000), gamma = T(1), gamma_b = T(1) / 10, density = T(2000);
   const T m = sphere_volume(radius) * density;
-  const T shear = decimal_option<T>(q.prestrain, "0", "--prestrain");
+  const T shear = decimal_option<T>(given_or(q.prestrain, "0"), "--prestrain");
   if (!(abs(shear) < T(1) / 10)) throw std::invalid_argument("--prestrain must lie in (-0.1, 0.1)");
   System<T> lattice = q.lattice == "hcp" ? hcp_lattice(q.cells, radius, overlap * 2 * radius, density)
                                          : cubic_lattice(kind, q.cells, radius, overlap * 2 * radius, density);
