@@ -7,8 +7,9 @@
 //              (done before the first force evaluation), then `duration` s
 //   compress   isotropic strain rate to reach `volume_fraction` exactly
 //              (to round-off): compression or decompression
-//   relax      fixed box until in equilibrium, checked every `check_every`
-//              steps (default 1000; independent of the output sampling), or
+//   relax      fixed box until in equilibrium, checked at its start, every
+//              `check_every` steps (default 1000; independent of the output
+//              sampling) and at the last (relax/relax_loop.hpp), or
 //              `max_duration`: with `unbalanced_force` = tau by the criterion
 //              of relax/relax_to_equilibrium.hpp, else until
 //              E_kin <= kinetic_to_elastic * E_el (default 1e-8)
@@ -22,10 +23,12 @@
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/protocol/progress.hpp"
 #include "veridem/protocol/stage_schedule.hpp"
+#include "veridem/relax/relax_loop.hpp"
 #include "veridem/records/stage_record.hpp"
 #include "veridem/scene/scene.hpp"
 
 #include <cmath>
+#include <functional>
 #include <variant>
 #include <string>
 #include <vector>
@@ -37,13 +40,7 @@ template <class Model, class T> class StageRunner {
   StageRunner(Simulation<Model, T>& sim, std::size_t sample_every, const ProbeSettings<T>& probes, Progress& progress)
       : sim_(sim), sample_every_(sample_every), probe_settings_(probes), progress_(progress) {}
 
-  StageRecord<T> run(const Stage& stage, std::size_t index) {
-    StageRecord<T> record;
-    record.name = std::to_string(index) + "_" + stage.label;
-    std::visit([&](const auto& spec) { run_stage(record, spec); }, stage.spec);
-    record.final_state = sim_.system();
-    return record;
-  }
+  StageRecord<T> run(const Stage& stage, std::size_t index);
 
  private:
   // Integrates `steps` steps at the given strain rate, sampling every
@@ -51,36 +48,34 @@ template <class Model, class T> class StageRunner {
   // step and once after the last.
   template <class BeforeStep>
   void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, BeforeStep&& before_step) {
-    integrate_until(record, steps, rate, 0, [] { return false; }, std::forward<BeforeStep>(before_step));
-  }
-  void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate) {
-    integrate(record, steps, rate, [](std::size_t) {});
-  }
-  // The same, and every `check_every` steps `done()` may end the stage early
-  // (its last state is then sampled too).
-  template <class Done, class BeforeStep>
-  void integrate_until(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, std::size_t check_every,
-                       Done&& done, BeforeStep&& before_step) {
-    progress_.begin_stage(record.name, steps);
-    sim_.set_strain_rate(rate);
-    record.series.push_back(snapshot(sim_));
-    std::size_t step = 0;
-    bool finished = false;
-    while (step < steps && !finished) {
+    begin(record, steps, rate);
+    for (std::size_t step = 0; step < steps;) {
       before_step(step);
       sim_.step();
       ++step;
       if (step == steps) before_step(step);
-      progress_.update(step, double(sim_.system().time));
-      const bool sampled = step % sample_every_ == 0 || step == steps;
-      if (sampled) record.series.push_back(snapshot(sim_));
-      if (check_every != 0 && (step % check_every == 0 || step == steps)) {
-        finished = done();
-        if (finished && !sampled) record.series.push_back(snapshot(sim_));
-      }
+      after_step(record, step, steps);
     }
+    end(record, steps);
+  }
+  void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate) {
+    integrate(record, steps, rate, [](std::size_t) {});
+  }
+
+  void begin(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate) {
+    progress_.begin_stage(record.name, steps);
+    sim_.set_strain_rate(rate);
+    record.series.push_back(snapshot(sim_));
+  }
+  // Progress, and a sample every sample_every steps and at the last.
+  void after_step(StageRecord<T>& record, std::size_t step, std::size_t steps) {
+    progress_.update(step, double(sim_.system().time));
+    if (sampled(step, steps)) record.series.push_back(snapshot(sim_));
+  }
+  bool sampled(std::size_t step, std::size_t steps) const { return step % sample_every_ == 0 || step == steps; }
+  void end(StageRecord<T>& record, std::size_t steps) {
     sim_.set_strain_rate(Vec3<T>::Zero());
-    record.steps = step;
+    record.steps = steps;
     progress_.end_stage();
   }
 
@@ -100,27 +95,31 @@ template <class Model, class T> class StageRunner {
     record.outcome = "volume fraction " + to_decimal(record.series.back().volume_fraction);
   }
 
+  // Fixed box, through relax/relax_loop.hpp (the probes' loop too); the
+  // state at the check that ends the stage is sampled.
   void run_stage(StageRecord<T>& record, const RelaxStage& stage) {
     const std::size_t steps = fixed_box_schedule(stage.max_duration.as<T>(), sim_.dt()).steps;
-    bool relaxed = false;
     std::string criterion;
-    auto until = [&](auto&& in_equilibrium_now) {
-      integrate_until(record, steps, Vec3<T>::Zero(), stage.check_every, [&] { return relaxed = in_equilibrium_now(); },
-                      [](std::size_t) {});
-    };
+    std::function<bool()> relaxed_now;
     if (stage.unbalanced_force) {
       const T tau = stage.unbalanced_force->as<T>();
       criterion = "unbalanced force <= " + to_decimal(tau) + " and E_kin <= tau^2 E_el";
-      until([&] { return in_equilibrium(force_balance(sim_), tau); });
+      relaxed_now = [this, tau] { return in_equilibrium(force_balance(sim_), tau); };
     } else {
       const T ratio = stage.kinetic_to_elastic ? stage.kinetic_to_elastic->as<T>() : T(1) / 100000000;
       criterion = "E_kin <= " + to_decimal(ratio) + " E_el";
-      until([&] {
+      relaxed_now = [this, ratio] {
         const Snapshot<T> s = snapshot(sim_);
         return s.elastic_energy > 0 && s.kinetic_energy <= ratio * s.elastic_energy;
-      });
+      };
     }
-    record.outcome = (relaxed ? "relaxed: " : "max_duration reached before ") + criterion;
+    begin(record, steps, Vec3<T>::Zero());
+    const RelaxLoopEnd done = relax_loop(
+        steps, stage.check_every, [&] { sim_.step(); }, relaxed_now,
+        [&](std::size_t step) { after_step(record, step, steps); });
+    if (done.settled && done.steps > 0 && !sampled(done.steps, steps)) record.series.push_back(snapshot(sim_));
+    end(record, done.steps);
+    record.outcome = (done.settled ? "relaxed: " : "max_duration reached before ") + criterion;
   }
 
   // Pure shear E_dot = rate (1, 0, -1) (protocol/stage_schedule.hpp): eps_dev
@@ -170,5 +169,15 @@ template <class Model, class T> class StageRunner {
   ProbeSettings<T> probe_settings_;
   Progress& progress_;
 };
+
+// Outside the class, so that a file which sees an explicit instantiation
+// declaration (protocol/compiled_models.hpp) does not compile the stages again.
+template <class Model, class T> StageRecord<T> StageRunner<Model, T>::run(const Stage& stage, std::size_t index) {
+  StageRecord<T> record;
+  record.name = std::to_string(index) + "_" + stage.label;
+  std::visit([&](const auto& spec) { run_stage(record, spec); }, stage.spec);
+  record.final_state = sim_.system();
+  return record;
+}
 
 }  // namespace veridem

@@ -18,6 +18,7 @@
 
 #include "veridem/observables/force_balance.hpp"
 #include "veridem/relax/fire.hpp"
+#include "veridem/relax/relax_loop.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -52,21 +53,25 @@ struct RelaxationOutcome {
 };
 
 namespace detail {
-// Steps `dynamics` (a Simulation or a Fire) until the criterion holds.
+// Steps `dynamics` (a Simulation or a Fire) through relax_loop until the
+// criterion holds, or no contact is left (a gas, with no static state to
+// wait for).
 template <class Model, class T, class Dynamics>
 RelaxationOutcome relax(Dynamics& dynamics, const EquilibriumCriterion<T>& criterion, std::size_t max_steps) {
   constexpr std::size_t check_every = 20;  // a check costs about one force evaluation
   RelaxationOutcome out;
-  for (;;) {
-    const ForceBalance<T> b = force_balance<Model>(dynamics);
-    out.unbalanced_force = static_cast<double>(b.unbalanced_force);
-    out.kinetic_ratio = static_cast<double>(b.kinetic_ratio);
-    out.relaxed = in_equilibrium(b, criterion.unbalanced_force);
-    // no contact left: a gas, with no static state to wait for
-    if (out.relaxed || out.steps >= max_steps || b.contacts == 0) return out;
-    for (std::size_t k = 0; k < check_every; ++k) dynamics.step();
-    out.steps += check_every;
-  }
+  const RelaxLoopEnd end = relax_loop(
+      max_steps, check_every, [&] { dynamics.step(); },
+      [&] {
+        const ForceBalance<T> b = force_balance<Model>(dynamics);
+        out.unbalanced_force = static_cast<double>(b.unbalanced_force);
+        out.kinetic_ratio = static_cast<double>(b.kinetic_ratio);
+        out.relaxed = in_equilibrium(b, criterion.unbalanced_force);
+        return out.relaxed || b.contacts == 0;
+      },
+      [](std::size_t) {});
+  out.steps = end.steps;
+  return out;
 }
 }  // namespace detail
 
