@@ -20,6 +20,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 include(cmake/dependencies.cmake)
 include(cmake/compiler_flags.cmake)
+include(cmake/precompiled_headers.cmake)
 
 add_subdirectory(reference)
 add_subdirectory(golden/cpp)

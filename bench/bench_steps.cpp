@@ -15,6 +15,7 @@
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/io/state_reader.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -77,4 +77,11 @@ template <class F> decltype(auto) with_precision(Precision p, F&& f) {
   __builtin_unreachable();
 }
 
+// MACRO(how, T) for each of the five precisions: the explicit instantiations
+// of what the library compiles once per precision (docs/building.md), with
+// `how` = extern for the declarations that keep other files from compiling
+// their own copies.
+#define VERIDEM_FOR_EACH_PRECISION(MACRO, how) \
+  MACRO(how, float) MACRO(how, double) MACRO(how, long double) MACRO(how, float128) MACRO(how, bin50)
+
 }  // namespace veridem

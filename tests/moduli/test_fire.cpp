@@ -7,6 +7,7 @@
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
 #include "veridem/lattice/lattice.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 #include "moduli/fixture_packing.hpp"
 #include "support/packing.hpp"
 #include "veridem/moduli/probe.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

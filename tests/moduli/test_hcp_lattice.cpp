@@ -17,6 +17,7 @@
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
 #include "veridem/lattice/hcp_lattice.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include "reference/hcp_lattice_moduli.hpp"
 #include "support/packing.hpp"

@@ -20,6 +20,7 @@
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/lattice/lattice.hpp"
 #include "veridem/moduli/linear_response.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,6 +11,7 @@
 #include "support/packing.hpp"
 #include "veridem/contact/effect_list.hpp"
 #include "veridem/moduli/linear_response.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include "reference/affine_stiffness.hpp"
 

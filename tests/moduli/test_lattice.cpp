@@ -36,6 +36,7 @@
 #include "veridem/contact/model.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/lattice/lattice.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include "reference/lattice_elastic_constants.hpp"
 #include "reference/lattice_modes.hpp"

@@ -34,6 +34,7 @@
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
 #include "veridem/lattice/lattice.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include "reference/lattice_modes.hpp"
 #include "reference/prestrained_lattice_moduli.hpp"

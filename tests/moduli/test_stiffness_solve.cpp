@@ -6,6 +6,7 @@
 #include "support/packing.hpp"
 #include "support/precisions.hpp"
 #include "veridem/moduli/linear_response.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

@@ -34,6 +34,7 @@
 #include "veridem/contact/model.hpp"
 #include "veridem/observables/snapshot.hpp"
 #include "veridem/partition/all_pairs.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <rapidcheck.h>
 

@@ -53,6 +53,7 @@
 // tr(sigma) / E_0.  It is ~1e-12 in double here, far below the h errors.
 #include "physics/physics_support.hpp"
 #include "physics/shadow_energy.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

@@ -48,6 +48,7 @@
 // 1.2-2 % overlaps), and for shear a step of 4e-3 then 4e-3 more over the
 // run (bond lengths change by at most 4e-3 d in all).
 #include "physics/physics_support.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,6 +6,7 @@
 // packings with ~20 contacts per sphere; the classes are reported by
 // classify_contacts), the paper's law.
 #include "physics/physics_support.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

@@ -22,6 +22,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "veridem/observables/force_balance.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <cmath>
 

@@ -24,6 +24,7 @@
 #include "support/precisions.hpp"
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/protocol/collision.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

@@ -17,6 +17,7 @@
 // a tensor move by at most sqrt(3/2) times its Frobenius error, and their own
 // evaluation adds 16 u |Q|_F.
 #include "physics/physics_support.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

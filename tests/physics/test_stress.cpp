@@ -10,6 +10,7 @@
 // of recursive summation, Higham, Accuracy and Stability of Numerical
 // Algorithms, section 4.2; first order in u is enough at these n).
 #include "physics/physics_support.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

@@ -22,6 +22,7 @@
 // plus B_curv.
 #include "property/restitution_bound.hpp"
 #include "support/packing.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

@@ -13,6 +13,7 @@ add_executable(reference_tests
 )
 # quadmath: the templates are also instantiated with boost float128.
 target_link_libraries(reference_tests PRIVATE veridem_reference GTest::gtest_main quadmath)
+veridem_precompile(reference_tests TESTS)
 if(TARGET veridem_flags)  # the project's warning and -ffp-contract=off flags
   target_link_libraries(reference_tests PRIVATE veridem_flags)
 endif()

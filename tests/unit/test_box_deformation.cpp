@@ -2,6 +2,7 @@
 // a dashpot reads includes the affine flow (docs/model.md, "Box deformation").
 #include "veridem/contact/law_registry.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
 

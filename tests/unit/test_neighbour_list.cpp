@@ -15,6 +15,7 @@
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/partition/all_pairs.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/initial_state.hpp"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,20 @@
-// The precision-generic entry points in bin50 (one translation unit per
-// precision keeps compile time and memory per unit small).
-#include "veridem/app/measure_impl.hpp"
+// The library in bin50: the precision-generic entry points, and the models
+// and solver other files use by name (protocol/compiled_models.hpp,
+// moduli/linear_response.hpp), compiled here once.  One translation unit per
+// precision keeps compile time and memory per unit small (docs/building.md).
 #include "veridem/app/collide_impl.hpp"
+#include "veridem/app/measure_impl.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/run_scene_impl.hpp"
 
 namespace veridem {
 template RunSummary run_scene_in<bin50>(const Scene&, const RunOptions&);
 template CollideResult collide_in<bin50>(const CollideInput&);
 template ModuliReport measure_moduli_in<bin50>(const ModuliRequest&);
+VERIDEM_NETWORK_RESPONSE(, bin50)
+VERIDEM_WRITE_RUN(, bin50)
+VERIDEM_READ_STATE(, bin50)
+VERIDEM_STARTING_POINT(, bin50)
+VERIDEM_RUN_STAGES(, bin50)
+VERIDEM_MODELS_IN(, bin50)
 }  // namespace veridem

@@ -1,11 +1,20 @@
-// The precision-generic entry points in double (one translation unit per
-// precision keeps compile time and memory per unit small).
-#include "veridem/app/measure_impl.hpp"
+// The library in double: the precision-generic entry points, and the models
+// and solver other files use by name (protocol/compiled_models.hpp,
+// moduli/linear_response.hpp), compiled here once.  One translation unit per
+// precision keeps compile time and memory per unit small (docs/building.md).
 #include "veridem/app/collide_impl.hpp"
+#include "veridem/app/measure_impl.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/run_scene_impl.hpp"
 
 namespace veridem {
 template RunSummary run_scene_in<double>(const Scene&, const RunOptions&);
 template CollideResult collide_in<double>(const CollideInput&);
 template ModuliReport measure_moduli_in<double>(const ModuliRequest&);
+VERIDEM_NETWORK_RESPONSE(, double)
+VERIDEM_WRITE_RUN(, double)
+VERIDEM_READ_STATE(, double)
+VERIDEM_STARTING_POINT(, double)
+VERIDEM_RUN_STAGES(, double)
+VERIDEM_MODELS_IN(, double)
 }  // namespace veridem

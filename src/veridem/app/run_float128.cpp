@@ -1,11 +1,20 @@
-// The precision-generic entry points in float128 (one translation unit per
-// precision keeps compile time and memory per unit small).
-#include "veridem/app/measure_impl.hpp"
+// The library in float128: the precision-generic entry points, and the models
+// and solver other files use by name (protocol/compiled_models.hpp,
+// moduli/linear_response.hpp), compiled here once.  One translation unit per
+// precision keeps compile time and memory per unit small (docs/building.md).
 #include "veridem/app/collide_impl.hpp"
+#include "veridem/app/measure_impl.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/run_scene_impl.hpp"
 
 namespace veridem {
 template RunSummary run_scene_in<float128>(const Scene&, const RunOptions&);
 template CollideResult collide_in<float128>(const CollideInput&);
 template ModuliReport measure_moduli_in<float128>(const ModuliRequest&);
+VERIDEM_NETWORK_RESPONSE(, float128)
+VERIDEM_WRITE_RUN(, float128)
+VERIDEM_READ_STATE(, float128)
+VERIDEM_STARTING_POINT(, float128)
+VERIDEM_RUN_STAGES(, float128)
+VERIDEM_MODELS_IN(, float128)
 }  // namespace veridem

@@ -1,11 +1,20 @@
-// The precision-generic entry points in long double (one translation unit per
-// precision keeps compile time and memory per unit small).
-#include "veridem/app/measure_impl.hpp"
+// The library in long double: the precision-generic entry points, and the models
+// and solver other files use by name (protocol/compiled_models.hpp,
+// moduli/linear_response.hpp), compiled here once.  One translation unit per
+// precision keeps compile time and memory per unit small (docs/building.md).
 #include "veridem/app/collide_impl.hpp"
+#include "veridem/app/measure_impl.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/run_scene_impl.hpp"
 
 namespace veridem {
 template RunSummary run_scene_in<long double>(const Scene&, const RunOptions&);
 template CollideResult collide_in<long double>(const CollideInput&);
 template ModuliReport measure_moduli_in<long double>(const ModuliRequest&);
+VERIDEM_NETWORK_RESPONSE(, long double)
+VERIDEM_WRITE_RUN(, long double)
+VERIDEM_READ_STATE(, long double)
+VERIDEM_STARTING_POINT(, long double)
+VERIDEM_RUN_STAGES(, long double)
+VERIDEM_MODELS_IN(, long double)
 }  // namespace veridem

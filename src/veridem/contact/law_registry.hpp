@@ -16,9 +16,11 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -58,6 +60,33 @@ decltype(auto) call_model(std::size_t index, F&& f, TypeList<Models...>, std::in
 // Calls f.template operator()<Model>() for Registry entry `index`.
 template <class F> decltype(auto) with_model(std::size_t index, F&& f) {
   return detail::call_model(index, std::forward<F>(f), Registry{}, std::make_index_sequence<Registry::size>{});
+}
+
+namespace detail {
+template <class M, class... Models> constexpr std::size_t index_in(TypeList<Models...>) {
+  std::size_t i = 0;
+  ((std::is_same_v<M, Models> ? false : (++i, true)) && ...);
+  return i;
+}
+}  // namespace detail
+
+// The entry of Registry that is model M.
+template <class M> inline constexpr std::size_t registry_index = detail::index_in<M>(Registry{});
+
+// with_model() for code that supports only the listed models, so that only
+// those are compiled: throws std::logic_error if entry `index` is another.
+template <class... Models, class F> decltype(auto) with_model_among(std::size_t index, F&& f) {
+  static_assert(((registry_index<Models> < Registry::size) && ...), "with_model_among: a model that is not in the Registry");
+  using Result = decltype(f.template operator()<std::tuple_element_t<0, std::tuple<Models...>>>());
+  if constexpr (std::is_void_v<Result>) {
+    if (!((index == registry_index<Models> ? (f.template operator()<Models>(), true) : false) || ...))
+      throw std::logic_error("with_model_among: model " + std::to_string(index) + " is not among those this code supports");
+  } else {
+    Result result{};
+    if (!((index == registry_index<Models> ? (result = f.template operator()<Models>(), true) : false) || ...))
+      throw std::logic_error("with_model_among: model " + std::to_string(index) + " is not among those this code supports");
+    return result;
+  }
 }
 
 }  // namespace veridem

@@ -17,6 +17,7 @@
 #include "veridem/golden/scene_text.hpp"
 #include "veridem/golden/widen.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <cmath>
 #include <stdexcept>

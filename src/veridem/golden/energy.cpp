@@ -14,6 +14,7 @@
 #include "veridem/golden/prepared_state.hpp"
 #include "veridem/golden/scene_text.hpp"
 #include "veridem/golden/widen.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/random_stream.hpp"
 #include "veridem/protocol/stages.hpp"
 
@@ -150,7 +151,8 @@ std::vector<Case> energy_cases(const Selection& selection) {
     if (!selection.wants(s.id)) continue;
     const std::vector<std::string> effects = s.damped ? std::vector<std::string>{"linear_spring", "normal_dashpot", "background_dissipation"}
                                                       : std::vector<std::string>{"linear_spring"};
-    cases.push_back(with_model(select_model(effects, "overlap").index, [&]<class M>() { return make_case<M>(s); }));
+    cases.push_back(with_model_among<SpringModel, PaperModel>(select_model(effects, "overlap").index,
+                                                              [&]<class M>() { return make_case<M>(s); }));
   }
   return cases;
 }

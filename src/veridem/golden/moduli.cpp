@@ -21,6 +21,7 @@
 #include "veridem/golden/widen.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <array>
 #include <cstdio>
@@ -143,7 +144,7 @@ std::vector<Case> moduli_cases(const Selection& selection) {
   std::vector<Case> cases;
   for (const Spec& s : specs())
     if (selection.wants(s.id))
-      cases.push_back(with_model(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
+      cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
                                  [&]<class M>() { return make_case<M>(s); }));
   return cases;
 }

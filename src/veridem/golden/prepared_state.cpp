@@ -7,7 +7,7 @@ namespace veridem::golden {
 std::vector<StageRecord<double>> scene_records(const std::string& scene_text, const std::string& name) {
   const Scene scene = parse_scene(scene_text, name);
   Progress quiet(false);
-  return with_model(scene.model_index, [&]<class M>() { return run_stages<M, double>(scene, quiet).records; });
+  return run_scene_stages<double>(scene, quiet).records;
 }
 
 System<double> prepared_state(const std::string& scene_text, const std::string& name) {

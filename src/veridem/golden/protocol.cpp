@@ -25,6 +25,7 @@
 #include "veridem/golden/prepared_state.hpp"
 #include "veridem/golden/scene_text.hpp"
 #include "veridem/golden/widen.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/random_stream.hpp"
 
 #include <cmath>
@@ -234,10 +235,10 @@ std::vector<std::string> protocol_ids() { return {short_id, statistics_id}; }
 std::vector<Case> protocol_cases(const Selection& selection) {
   std::vector<Case> cases;
   if (selection.wants(short_id))
-    cases.push_back(with_model(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
+    cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
                                [&]<class M>() { return short_horizon_case<M>(); }));
   if (selection.wants(statistics_id))
-    cases.push_back(with_model(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
+    cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
                                [&]<class M>() { return statistics_case<M>(); }));
   return cases;
 }

@@ -22,36 +22,12 @@ template <class Model, class T> class Simulation {
  public:
   using Params = typename Model::template Params<T>;
 
-  Simulation(System<T> system, Params params, T dt) : s_(std::move(system)), p_(std::move(params)), dt_(dt) {
-    const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
-    cells_.build(s_, r_max);
-    compute_forces<Model>(s_, cells_, p_, force_);
-  }
-
-  void step() {
-    auto& x = s_.particles.position;
-    auto& v = s_.particles.velocity;
-    const auto& m = s_.particles.mass;
-    const std::size_t n = s_.particles.size();
-    for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
-    for (std::size_t i = 0; i < n; ++i) x[i] += dt_ * v[i];
-    deform_box();
-    refresh_forces();
-    for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
-    s_.time += dt_;
-  }
-
+  Simulation(System<T> system, Params params, T dt);
+  void step();
   // Prescribed true strain rate of the box edges from now on [1/s].
-  void set_strain_rate(const Vec3<T>& rate) {
-    s_.box.strain_rate = rate;
-    refresh_forces();  // the overlap rate includes the affine flow
-  }
-
+  void set_strain_rate(const Vec3<T>& rate);
   // Applies a strain step instantly (an affine jump, used by probes).
-  void apply_strain(const Vec3<T>& strain) {
-    scale_affinely([&] { s_.box.strain += strain; });
-    refresh_forces();
-  }
+  void apply_strain(const Vec3<T>& strain);
 
   const System<T>& system() const { return s_; }
   const Params& params() const { return p_; }
@@ -92,5 +68,38 @@ template <class Model, class T> class Simulation {
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
 };
+
+// The members other files call are defined outside the class, so that a file
+// which sees an explicit instantiation declaration of Simulation<Model, T>
+// (protocol/compiled_models.hpp) does not compile them again.
+template <class Model, class T>
+Simulation<Model, T>::Simulation(System<T> system, Params params, T dt) : s_(std::move(system)), p_(std::move(params)), dt_(dt) {
+  const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  cells_.build(s_, r_max);
+  compute_forces<Model>(s_, cells_, p_, force_);
+}
+
+template <class Model, class T> void Simulation<Model, T>::step() {
+  auto& x = s_.particles.position;
+  auto& v = s_.particles.velocity;
+  const auto& m = s_.particles.mass;
+  const std::size_t n = s_.particles.size();
+  for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
+  for (std::size_t i = 0; i < n; ++i) x[i] += dt_ * v[i];
+  deform_box();
+  refresh_forces();
+  for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
+  s_.time += dt_;
+}
+
+template <class Model, class T> void Simulation<Model, T>::set_strain_rate(const Vec3<T>& rate) {
+  s_.box.strain_rate = rate;
+  refresh_forces();  // the overlap rate includes the affine flow
+}
+
+template <class Model, class T> void Simulation<Model, T>::apply_strain(const Vec3<T>& strain) {
+  scale_affinely([&] { s_.box.strain += strain; });
+  refresh_forces();
+}
 
 }  // namespace veridem

@@ -119,4 +119,9 @@ void write_run(const std::string& path, const Scene& scene, const std::vector<St
   file.commit();
 }
 
+// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+#define VERIDEM_WRITE_RUN(how, T) \
+  how template void write_run<T>(const std::string&, const Scene&, const std::vector<StageRecord<T>>&, const T&, const T&);
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_WRITE_RUN, extern)
+
 }  // namespace veridem

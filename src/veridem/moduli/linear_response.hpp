@@ -120,6 +120,11 @@ template <class T> LinearResponse<T> network_response(const ContactNetwork<T>& n
   return out;
 }
 
+// Compiled once per precision, in app/run_<precision>.cpp, not in every file
+// that asks for a response (docs/building.md).
+#define VERIDEM_NETWORK_RESPONSE(how, T) how template LinearResponse<T> network_response(const ContactNetwork<T>&, bool);
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_NETWORK_RESPONSE, extern)
+
 template <class Model, class T>
 LinearResponse<T> linear_response(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
                                   bool full_precision_only = false) {

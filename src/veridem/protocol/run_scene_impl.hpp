@@ -19,9 +19,9 @@ template <class T> Snapshot<double> to_double(const Snapshot<T>& s) {
   return d;
 }
 
-template <class M, class T> RunSummary run_model(const Scene& scene, const RunOptions& options) {
+template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions& options) {
   Progress progress(options.progress);
-  const StagedRun<T> run = run_stages<M, T>(scene, progress);
+  const StagedRun<T> run = run_scene_stages<T>(scene, progress);
   const std::vector<StageRecord<T>>& records = run.records;
   const T dt = run.dt, k_star = run.k_star;
   if (!options.output_file.empty()) write_run(options.output_file, scene, records, dt, k_star);
@@ -36,10 +36,6 @@ template <class M, class T> RunSummary run_model(const Scene& scene, const RunOp
     }
   }
   return summary;
-}
-
-template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions& options) {
-  return with_model(scene.model_index, [&]<class M>() { return run_model<M, T>(scene, options); });
 }
 
 }  // namespace veridem

@@ -29,4 +29,13 @@ template <class M, class T> StagedRun<T> run_stages(const Scene& scene, Progress
   return out;
 }
 
+// The same in the scene's own model (chosen when it loaded).
+template <class T> StagedRun<T> run_scene_stages(const Scene& scene, Progress& progress) {
+  return with_model(scene.model_index, [&]<class M>() { return run_stages<M, T>(scene, progress); });
+}
+
+// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+#define VERIDEM_RUN_STAGES(how, T) how template StagedRun<T> run_scene_stages<T>(const Scene&, Progress&);
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_RUN_STAGES, extern)
+
 }  // namespace veridem

@@ -110,4 +110,8 @@ template <class T> Start<T> starting_point(const Scene& scene) {
   return with_model(scene.model_index, [&]<class M>() { return starting_point<M, T>(scene, model_params<M, T>(scene)); });
 }
 
+// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+#define VERIDEM_STARTING_POINT(how, T) how template Start<T> starting_point<T>(const Scene&);
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_STARTING_POINT, extern)
+
 }  // namespace veridem
