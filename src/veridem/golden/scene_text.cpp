@@ -15,6 +15,11 @@ std::string toml_model(const std::string& k, const std::string& gamma, const std
   return t;
 }
 
+std::string toml_hertz_model(const std::string& effective_modulus, const std::string& contact_end, double dt) {
+  return "[effects]\nhertz_spring = { effective_modulus = " + effective_modulus + " }\ncontact_end = \"" + contact_end +
+         "\"\n\n[time_step]\nseconds = " + to_decimal(dt) + "\n";
+}
+
 std::string toml_particles(const System<double>& s, const std::string& density) {
   std::string t = "[particles]\ndensity = " + density + "\n";
   for (std::size_t i = 0; i < s.particles.size(); ++i)

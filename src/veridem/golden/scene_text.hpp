@@ -16,6 +16,11 @@ std::string toml_vector(const Vec3<double>& v);
 std::string toml_model(const std::string& k, const std::string& gamma, const std::string& gamma_b,
                        const std::string& contact_end, double dt);
 
+// The same for the Hertzian spring (hertz_spring, effective modulus E* in
+// Pa), undamped: [effects] and [time_step] (a Hertz law has no fixed contact
+// time, so dt is always given in seconds; docs/scenes.md).
+std::string toml_hertz_model(const std::string& effective_modulus, const std::string& contact_end, double dt);
+
 // [particles] with an explicit list and [box] edges, from a state.
 std::string toml_particles(const System<double>& s, const std::string& density);
 

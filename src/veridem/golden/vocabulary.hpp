@@ -37,6 +37,7 @@ inline const Glossary& flag_meanings() {
       {"equal-masses", "two spheres of the same radius"},
       {"unequal-masses", "two spheres of different radii: the reduced mass differs from half of either mass"},
       {"undamped", "no dashpot and no background dissipation: elastic, e = 1 exactly"},
+      {"hertz", "the Hertzian spring f_n = (4/3) E* sqrt(R*) delta^(3/2) (hertz_spring) instead of the linear spring"},
       {"dashpot", "a normal dashpot gamma acts during contact"},
       {"background", "background dissipation -gamma_b v acts on every particle, also in free flight"},
       {"strong-damping", "damping ratio eta/omega0 near or above 1/sqrt2, where the force end changes branch"},
