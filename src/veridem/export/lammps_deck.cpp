@@ -42,9 +42,9 @@ struct LammpsStage {
 };
 
 void refuse_unexportable(const Scene& scene) {
-  if (!scene.effect(std::string(LinearSpring::name)))
-    throw ExportRefused("the export writes LAMMPS's linear spring (pair granular hooke), and this scene has no '" +
-                        std::string(LinearSpring::name) + "'");
+  if (!scene.effect(std::string(LinearSpring::name)) && !scene.effect(std::string(HertzSpring::name)))
+    throw ExportRefused("the export writes LAMMPS's linear or Hertzian spring (pair granular hooke or hertz), and this "
+                        "scene has neither '" + std::string(LinearSpring::name) + "' nor '" + std::string(HertzSpring::name) + "'");
   for (std::size_t i = 0; i < scene.stages.size(); ++i) {
     const Stage& st = scene.stages[i];
     const std::string name = "stage " + std::to_string(i + 1) + " (" + st.label + ", " + st.where.str() + ")";
@@ -135,9 +135,14 @@ std::string input_deck(const Scene& scene, const System<double>& s, double dt, c
      << "atom_modify map yes   # masses.txt is read by atom id\nread_data data.lammps\n"
      << "variable mass atomfile masses.txt\nset group all mass v_mass\n\n";
   // Frictionless linear spring-dashpot: f_n = k delta + gamma d(delta)/dt,
-  // gamma not mass-scaled (damping velocity); no tangential force.
-  in << "pair_style granular\npair_coeff * * hooke " << parameter_text(scene, "linear_spring", "k") << " "
-     << parameter_text(scene, "normal_dashpot", "gamma") << " tangential linear_nohistory 0 0 damping velocity"
+  // gamma not mass-scaled (damping velocity); no tangential force.  The
+  // Hertzian spring is LAMMPS's hertz model, f_n = k_N sqrt(R*) delta^(3/2)
+  // (docs/lammps.md), so k_N = (4/3) E*.
+  const bool hertz = scene.effect(std::string(HertzSpring::name)) != nullptr;
+  in << "pair_style granular\npair_coeff * * "
+     << (hertz ? "hertz " + exact(4 * parameter(scene, "hertz_spring", "effective_modulus") / 3)
+               : "hooke " + parameter_text(scene, "linear_spring", "k"))
+     << " " << parameter_text(scene, "normal_dashpot", "gamma") << " tangential linear_nohistory 0 0 damping velocity"
      << (scene.contact_end == "force" ? " limit_damping   # contact_end = force: f_n = max(0, k delta + gamma d(delta)/dt)"
                                       : "   # contact_end = overlap: the force may turn tensile while delta > 0")
      << "\n";
@@ -188,6 +193,7 @@ std::string json_file(const Scene& scene, const System<double>& s, double dt, do
     << "  \"generator\": " << quoted(version_string()) << ",\n"
     << "  \"particles\": " << s.particles.size() << ",\n  \"dt\": " << exact(dt) << ",\n"
     << "  \"k\": " << exact(parameter(scene, "linear_spring", "k")) << ",\n"
+    << "  \"effective_modulus\": " << exact(parameter(scene, "hertz_spring", "effective_modulus")) << ",\n"
     << "  \"gamma\": " << exact(parameter(scene, "normal_dashpot", "gamma")) << ",\n"
     << "  \"gamma_b\": " << exact(parameter(scene, "background_dissipation", "gamma_b")) << ",\n"
     << "  \"contact_end\": \"" << scene.contact_end << "\",\n  \"k_star\": " << exact(k_star) << ",\n"
