@@ -235,6 +235,13 @@ class AgainstTheGoldenSet(Folder):
         # (+1 %) by more; a static packing has no mass in it
         self.assertEqual(failures(report), {(case, "max_overlap"), (case, "position"), (case, "velocity")})
 
+    def test_the_hertz_constant_without_its_4_3_fails_every_quantity(self):
+        # k_N = E* instead of (4/3) E*: delta_max and t_c grow by (4/3)^(2/5) = 1.12, so the contact outlasts
+        # the case's steps (e and t_c NaN), and the peak and the trajectory are far off; linear cases are untouched
+        hertz, linear = "collision-hertz-0.5+1.5mm-gamma0-gammab0-overlap-dt50", "collision-1+1mm-gamma0-gammab0-overlap-dt200"
+        report = self.candidate("hertz", "--plant", "hertz-modulus", "--case", hertz, "--case", linear)
+        self.assertEqual(failures(report), {(hertz, q) for q in ("e", "t_c", "max_overlap", "position", "velocity")})
+
 
 if __name__ == "__main__":
     VERIDEM = sys.argv.pop(1)
