@@ -4,7 +4,8 @@
 // Force f = K delta^(3/2) with K = (4/3) E* sqrt(R*), R* = r1 r2/(r1 + r2),
 // reduced mass m_red = m1 m2/(m1 + m2), approach speed v0.  Energy:
 //   (1/2) m_red delta'^2 + (2/5) K delta^(5/2) = (1/2) m_red v0^2,
-// so the largest overlap is delta_max = (5 m_red v0^2 / (4 K))^(2/5), and the
+// so the largest overlap is delta_max = (5 m_red v0^2 / (4 K))^(2/5)
+// = (15 m_red v0^2 / (16 E* sqrt(R*)))^(2/5), and the
 // time from contact to delta_max is
 //   integral_0^delta_max d delta / sqrt(v0^2 - (4K/(5 m_red)) delta^(5/2))
 //     = (delta_max / v0) integral_0^1 dx / sqrt(1 - x^(5/2))
