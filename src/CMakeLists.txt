@@ -27,7 +27,7 @@ add_library(veridem_core STATIC
 target_include_directories(veridem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(veridem_core PUBLIC veridem_flags Eigen3::Eigen Boost::headers HDF5::HDF5
                       tomlplusplus::tomlplusplus veridem_cholmod quadmath)  # quadmath: float128, ships with GCC
-veridem_precompile(veridem_core)
+veridem_precompile(veridem_core NUMERIC)
 
 # The generator of the golden datasets (docs/golden-format.md): builds cases
 # with the simulator and the independent references, writes golden/.
@@ -45,7 +45,7 @@ add_library(veridem_golden_generator STATIC
   veridem/golden/manifest.cpp
   veridem/golden/generate.cpp)
 target_link_libraries(veridem_golden_generator PUBLIC veridem_core veridem_reference OpenSSL::Crypto)
-veridem_precompile(veridem_golden_generator)
+veridem_precompile(veridem_golden_generator NUMERIC)
 
 add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/cli/collide_command.cpp
                        veridem/cli/moduli_command.cpp
@@ -54,4 +54,4 @@ target_link_libraries(veridem PRIVATE veridem_core veridem_reference veridem_gol
 target_sources(veridem PRIVATE veridem/cli/check_command.cpp)  # veridem check: golden/cpp's checker
 target_sources(veridem PRIVATE veridem/cli/export_command.cpp)  # veridem export lammps
 target_link_libraries(veridem PRIVATE veridem_golden::veridem_golden)
-veridem_precompile(veridem)
+veridem_precompile(veridem NUMERIC)

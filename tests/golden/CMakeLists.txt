@@ -3,7 +3,6 @@
 # separate project that finds the installed package.
 add_executable(golden_check_tests test_check.cpp)
 target_link_libraries(golden_check_tests PRIVATE veridem_golden::veridem_golden veridem_flags GTest::gtest_main)
-veridem_precompile(golden_check_tests TESTS)
 gtest_discover_tests(golden_check_tests PROPERTIES LABELS default)
 
 # Debian's python3 has h5py and numpy.
