@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <string>
+
 namespace veridem {
 namespace {
 
@@ -78,7 +81,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"no [box] (was a crash)", replaced("[box]\nvolume_fraction = 0.1\n", ""), "missing section [box]"},
         BadScene{"no [effects] (was a crash)", replaced("[effects]\nlinear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\n", ""),
                  "missing section [effects]"},
-        BadScene{"non-decimal number", replaced("k = 1e8", "k = 0x5f5e100"), "s.toml:10:23: 'k': write the number in plain decimal notation"}));
+        BadScene{"non-decimal number", replaced("k = 1e8", "k = 0x5f5e100"), "s.toml:10:23: 'k': write the number in plain decimal notation"},
+        BadScene{"relax with both criteria", good + "[[stages]]\ntype = \"relax\"\nmax_duration = 1e-3\nunbalanced_force = 1e-6\nkinetic_to_elastic = 1e-8\n",
+                 "s.toml:18:1: a 'relax' stage takes one of 'unbalanced_force' or 'kinetic_to_elastic', not both"}),
+    // test names from the case's description (the default would print the struct's bytes)
+    [](const ::testing::TestParamInfo<BadScene>& info) {
+      std::string name;
+      for (const char c : std::string(info.param.what)) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(Scene, KeepsTheExactDecimalText) {
   const Scene s = parse_scene(replaced("gamma = 1", "gamma = 0.1"), "s.toml");

@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace veridem {
 
@@ -193,6 +194,9 @@ template <class S> S read_stage(const Reader& r, const toml::table& t, const tom
   if constexpr (requires { Schema::count_key; })
     if (const toml::node* v = t.get(Schema::count_key))
       stage.check_every = positive_count(r, *v, std::string(Schema::count_key));
+  if constexpr (std::is_same_v<S, RelaxStage>)
+    if (stage.unbalanced_force && stage.kinetic_to_elastic)
+      r.fail(entry, "a 'relax' stage takes one of 'unbalanced_force' or 'kinetic_to_elastic', not both");
   return stage;
 }
 
