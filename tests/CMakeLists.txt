@@ -14,6 +14,11 @@ add_test(NAME rate_halving COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studie
                                    ${CMAKE_BINARY_DIR}/studies/rate_halving)
 set_tests_properties(rate_halving PROPERTIES LABELS slow TIMEOUT 3600)
 
+# Every planted bug of scripts/mutations.py still applies exactly once, so the
+# mutation check (docs/verification.md) cannot rot unnoticed.
+add_test(NAME mutation_catalogue COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mutation-check --validate)
+set_tests_properties(mutation_catalogue PROPERTIES LABELS default)
+
 # The includes of src/veridem point down the layers of docs/layers.md.
 add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers)
 set_tests_properties(layers PROPERTIES LABELS default)
