@@ -9,26 +9,30 @@
 #   veridem_precompile(target TESTS)       and GoogleTest
 #   veridem_precompile(target PROPERTIES)  and GoogleTest and rapidcheck
 #
-# The first target of a kind builds the precompiled header; the others reuse
-# it (all veridem targets compile with the same flags, cmake/compiler_flags.cmake).
+# Each kind's precompiled header is built once, by a small object library of
+# its own (veridem_pch_<kind>) that has only the flags every user shares, and
+# the targets reuse it: GCC refuses a precompiled header made with a macro
+# the using file does not define (e.g. a test's VERIDEM_SOURCE_DIR).
 set(VERIDEM_NUMERIC_HEADERS
     <algorithm> <cmath> <string> <vector>
     <boost/math/constants/constants.hpp> <boost/multiprecision/cpp_bin_float.hpp>
     <boost/multiprecision/float128.hpp> <Eigen/Core> <boost/multiprecision/eigen.hpp>)
 
 function(veridem_precompile target kind)
-  get_property(donor GLOBAL PROPERTY VERIDEM_PCH_${kind})
-  if(donor)
-    target_precompile_headers(${target} REUSE_FROM ${donor})
-    return()
+  set(donor veridem_pch_${kind})
+  if(NOT TARGET ${donor})
+    add_library(${donor} OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_anchor.cpp)
+    target_link_libraries(${donor} PRIVATE veridem_flags Eigen3::Eigen Boost::headers)
+    set(headers ${VERIDEM_NUMERIC_HEADERS})
+    if(kind STREQUAL "TESTS" OR kind STREQUAL "PROPERTIES")
+      target_link_libraries(${donor} PRIVATE GTest::gtest)
+      list(APPEND headers <gtest/gtest.h>)
+    endif()
+    if(kind STREQUAL "PROPERTIES")
+      target_link_libraries(${donor} PRIVATE rapidcheck)
+      list(APPEND headers <rapidcheck.h> <rapidcheck/gtest.h>)
+    endif()
+    target_precompile_headers(${donor} PRIVATE ${headers})
   endif()
-  set(headers ${VERIDEM_NUMERIC_HEADERS})
-  if(kind STREQUAL "TESTS" OR kind STREQUAL "PROPERTIES")
-    list(APPEND headers <gtest/gtest.h>)
-  endif()
-  if(kind STREQUAL "PROPERTIES")
-    list(APPEND headers <rapidcheck.h> <rapidcheck/gtest.h>)
-  endif()
-  target_precompile_headers(${target} PRIVATE ${headers})
-  set_property(GLOBAL PROPERTY VERIDEM_PCH_${kind} ${target})
+  target_precompile_headers(${target} REUSE_FROM ${donor})
 endfunction()
