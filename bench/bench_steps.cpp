@@ -26,9 +26,9 @@
 namespace veridem {
 namespace {
 
-using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
-using SpringDashpot = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>>;
-using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
+using Spring = SpringModel;
+using SpringDashpot = SpringDashpotModel;
+using Paper = PaperModel;
 
 template <class T> T paper_dt(const System<T>& s) {
   const T m = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());

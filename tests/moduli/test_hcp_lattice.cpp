@@ -32,7 +32,7 @@
 namespace veridem {
 namespace {
 
-using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
+using Spring = SpringModel;
 using R = bin50;
 
 template <class T> T radius() { return T(1) / 1000; }

@@ -29,7 +29,7 @@
 namespace veridem {
 namespace {
 
-using Hertz = Model<ContactLaw<EndAtZeroOverlap, HertzSpring>>;
+using Hertz = HertzModel;
 
 template <class T> class HertzLattice : public ::testing::Test {};
 using Precisions = ::testing::Types<double, float128, bin50>;

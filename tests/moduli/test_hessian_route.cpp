@@ -32,7 +32,7 @@ namespace {
 using namespace veridem;
 using veridem::testing::cast_system;
 using veridem::testing::PaperModel;
-using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
+using Spring = SpringModel;
 
 // The paper's particles, 128 of them, jammed and relaxed; each made once per
 // process (about 15-25 s) and cast exactly to wider types where needed.

@@ -53,7 +53,7 @@
 namespace {
 
 using namespace veridem;
-using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
+using Spring = SpringModel;
 
 struct LatticeCase {
   LatticeKind kind;

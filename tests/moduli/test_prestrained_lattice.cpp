@@ -50,7 +50,7 @@
 namespace veridem {
 namespace {
 
-using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
+using Spring = SpringModel;
 using R = bin50;
 
 struct PrestrainCase {

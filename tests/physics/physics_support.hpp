@@ -50,11 +50,11 @@
 
 namespace veridem::physics {
 
-using Spring = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
-using SpringBackground = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>, BackgroundDissipation>;
-using SpringDashpot = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>>;
-using SpringDashpotForceEnd = Model<ContactLaw<EndAtZeroForce, LinearSpring, NormalDashpot>>;
-using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
+using Spring = SpringModel;
+using SpringBackground = SpringBackgroundModel;
+using SpringDashpot = SpringDashpotModel;
+using SpringDashpotForceEnd = SpringDashpotForceEndModel;
+using Paper = PaperModel;
 
 // The paper's stiffness k = 1e8 kg/s^2; density 2000 kg/m^3 as everywhere.
 template <class T> T stiffness() { return T(100000000); }

@@ -33,7 +33,7 @@
 namespace veridem {
 namespace {
 
-using Hertz = Model<ContactLaw<EndAtZeroOverlap, HertzSpring>>;
+using Hertz = HertzModel;
 
 struct HertzPair {
   const char* r1;

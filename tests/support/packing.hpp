@@ -6,6 +6,7 @@
 
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/initial_state.hpp"
 #include "veridem/protocol/stages.hpp"
 #include "veridem/scene/scene.hpp"
@@ -13,8 +14,6 @@
 #include <string>
 
 namespace veridem::testing {
-
-using PaperModel = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
 
 // The paper's k, gamma, gamma_b in precision T.
 template <class T> typename PaperModel::template Params<T> paper_params() {

@@ -9,7 +9,7 @@
 namespace veridem {
 namespace {
 
-using SpringOnly = Model<ContactLaw<EndAtZeroOverlap, LinearSpring>>;
+using SpringOnly = SpringModel;
 
 System<double> two_spheres(double gap) {
   System<double> s;

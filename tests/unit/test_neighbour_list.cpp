@@ -26,7 +26,7 @@
 namespace veridem {
 namespace {
 
-using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
+using Paper = PaperModel;
 
 template <class T> using PairList = std::vector<std::tuple<std::size_t, std::size_t, T, T, T>>;
 

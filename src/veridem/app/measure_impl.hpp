@@ -9,6 +9,7 @@
 #include "veridem/app/decimal_option.hpp"
 #include "veridem/app/measure.hpp"
 #include "veridem/moduli/probe.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 #include "veridem/lattice/hcp_lattice.hpp"
 #include "veridem/lattice/lattice.hpp"
 #include "veridem/scene/model_params.hpp"
@@ -90,7 +91,7 @@ template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const
 // An ideal lattice of the paper's spheres and contacts (<r> = 1 mm).
 template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
   using std::abs;
-  using Paper = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
+  using Paper = PaperModel;
   LatticeKind kind = LatticeKind::fcc;
   if (q.lattice == "fcc") kind = LatticeKind::fcc;
   else if (q.lattice == "sc") kind = LatticeKind::simple_cubic;

@@ -77,16 +77,9 @@ template <class M> inline constexpr std::size_t registry_index = detail::index_i
 // those are compiled: throws std::logic_error if entry `index` is another.
 template <class... Models, class F> decltype(auto) with_model_among(std::size_t index, F&& f) {
   static_assert(((registry_index<Models> < Registry::size) && ...), "with_model_among: a model that is not in the Registry");
-  using Result = decltype(f.template operator()<std::tuple_element_t<0, std::tuple<Models...>>>());
-  if constexpr (std::is_void_v<Result>) {
-    if (!((index == registry_index<Models> ? (f.template operator()<Models>(), true) : false) || ...))
-      throw std::logic_error("with_model_among: model " + std::to_string(index) + " is not among those this code supports");
-  } else {
-    Result result{};
-    if (!((index == registry_index<Models> ? (result = f.template operator()<Models>(), true) : false) || ...))
-      throw std::logic_error("with_model_among: model " + std::to_string(index) + " is not among those this code supports");
-    return result;
-  }
+  if (!((index == registry_index<Models>) || ...))
+    throw std::logic_error("with_model_among: model " + std::to_string(index) + " is not among those this code supports");
+  return detail::call_model(index, std::forward<F>(f), TypeList<Models...>{}, std::index_sequence<registry_index<Models>...>{});
 }
 
 }  // namespace veridem
