@@ -19,7 +19,7 @@
 namespace veridem {
 namespace {
 
-using testing::PaperModel;
+using PaperModel;
 
 // ---------------------------------------------------------------- lattice
 // A perturbed fcc lattice relaxes back to the lattice, whose stress is known

@@ -13,7 +13,7 @@
 namespace veridem {
 namespace {
 
-using testing::PaperModel;
+using PaperModel;
 
 ProbeResult<double> probe(RelaxationMethod method, double e, double tau) {
   const ProbeSettings<double> settings{e, {tau, 1e-2, method}};

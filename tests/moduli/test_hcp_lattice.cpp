@@ -139,7 +139,7 @@ template <class T> void check_probe_on_hcp(const T& tau, RelaxationMethod method
   const System<T> s = hcp_lattice(3, radius<T>(), overlap, T(2000));
   const auto exact = reference::hcp_lattice_moduli(R(radius<T>()), R(stiffness<T>()), R(overlap)).relaxed;
   const auto probe = [&](const T& amplitude) {
-    return probe_moduli<testing::PaperModel>(s, testing::paper_params<T>(), testing::paper_time_step<T>(),
+    return probe_moduli<PaperModel>(s, testing::paper_params<T>(), testing::paper_time_step<T>(),
                                              ProbeSettings<T>{amplitude, {tau, T(1) / 100, method}});
   };
   const ProbeResult<T> plus = probe(e), minus = probe(-e);

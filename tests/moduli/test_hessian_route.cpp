@@ -31,7 +31,7 @@ namespace {
 
 using namespace veridem;
 using veridem::testing::cast_system;
-using veridem::testing::PaperModel;
+using veridem::PaperModel;
 using Spring = SpringModel;
 
 // The paper's particles, 128 of them, jammed and relaxed; each made once per

@@ -173,7 +173,7 @@ TYPED_TEST(PrestrainedLattice, ProbeRouteGivesTheExactSecantAndTangentModuli) {
   for (const PrestrainCase& c : cases) {
     const Prestrained<T> p = prestrained_fcc<T>(c, 3);
     const ProbeSettings<T> settings{e, {T(1) / 1000000000, T(1) / 1000}};
-    const ProbeResult<T> probe = probe_moduli<testing::PaperModel>(p.system, testing::paper_params<T>(), testing::paper_time_step<T>(), settings);
+    const ProbeResult<T> probe = probe_moduli<PaperModel>(p.system, testing::paper_params<T>(), testing::paper_time_step<T>(), settings);
     EXPECT_EQ(probe.base_relaxation.steps, 0u);
     for (const auto& m : probe.modes) {
       EXPECT_EQ(m.relaxation.steps, 0u) << "a strained lattice is already in equilibrium";

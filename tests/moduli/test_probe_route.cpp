@@ -17,7 +17,7 @@
 namespace veridem {
 namespace {
 
-using testing::PaperModel;
+using PaperModel;
 
 // ---------------------------------------------------------------- lattices
 // A lattice is an exact equilibrium before and after any homogeneous step

@@ -17,7 +17,7 @@
 namespace veridem {
 namespace {
 
-using testing::PaperModel;
+using PaperModel;
 
 template <class T> struct Problem {
   SparseMatrixOf<T> h;  // the reduced Hessian (LR4, LR6)

@@ -124,7 +124,7 @@ template <class T> void check_oblique(const std::string& tangential_speed, int d
   const Vec3<T> n0 = Vec3<T>(1, 2, 2) / 3, t0 = Vec3<T>(2, 1, -2) / 3;  // orthonormal
   const T v_n = from_decimal<T>(c.v0), v_t = from_decimal<T>(tangential_speed), dt = T(x.dt);
   const T lead = T(x.dt) * 37 / 10;  // 3.7 steps before the touch
-  Simulation<testing::PaperModel, T> sim(oblique_pair<T>(s, n0, t0, v_n, v_t, lead), make_params<testing::PaperModel>(T(s.k), T(s.gamma), T(0)), dt);
+  Simulation<PaperModel, T> sim(oblique_pair<T>(s, n0, t0, v_n, v_t, lead), make_params<PaperModel>(T(s.k), T(s.gamma), T(0)), dt);
   const T R = T(s.r1 + s.r2);
   const ObliqueMeasurement m = measure(sim, R, std::size_t(4 * divisor));
 
