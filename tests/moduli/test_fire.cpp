@@ -19,8 +19,6 @@
 namespace veridem {
 namespace {
 
-using PaperModel;
-
 // ---------------------------------------------------------------- lattice
 // A perturbed fcc lattice relaxes back to the lattice, whose stress is known
 // (computed from the unperturbed lattice in the same precision).

@@ -13,8 +13,6 @@
 namespace veridem {
 namespace {
 
-using PaperModel;
-
 ProbeResult<double> probe(RelaxationMethod method, double e, double tau) {
   const ProbeSettings<double> settings{e, {tau, 1e-2, method}};
   return probe_moduli<PaperModel>(testing::fixture_packing(), testing::paper_params<double>(),

@@ -31,7 +31,6 @@ namespace {
 
 using namespace veridem;
 using veridem::testing::cast_system;
-using veridem::PaperModel;
 using Spring = SpringModel;
 
 // The paper's particles, 128 of them, jammed and relaxed; each made once per

@@ -17,8 +17,6 @@
 namespace veridem {
 namespace {
 
-using PaperModel;
-
 // ---------------------------------------------------------------- lattices
 // A lattice is an exact equilibrium before and after any homogeneous step
 // (every sphere is a centre of inversion), so the probe needs no relaxation

@@ -17,8 +17,6 @@
 namespace veridem {
 namespace {
 
-using PaperModel;
-
 template <class T> struct Problem {
   SparseMatrixOf<T> h;  // the reduced Hessian (LR4, LR6)
   VectorOf<T> b;        // the volumetric probe's load (LR5)
