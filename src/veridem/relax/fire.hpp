@@ -42,8 +42,8 @@ template <class Model, class T> class Fire {
   Fire(System<T> system, Params params, const T& dt)
       : s_(std::move(system)), p_(std::move(params)), dt_(dt), dt_max_(10 * dt), alpha_(alpha_start()) {
     s_.box.strain_rate.setZero();
-    r_max_ = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
-    refresh_forces();
+    cells_.build(s_, *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end()));
+    compute_forces<Model>(s_, cells_, p_, force_);
   }
 
   void step() {
@@ -96,8 +96,11 @@ template <class Model, class T> class Fire {
   static T alpha_start() { return T(1) / 10; }
   static T f_alpha() { return T(99) / 100; }
 
+  // The neighbour list is rebuilt only when its skin criterion asks
+  // (partition/skin.hpp): it depends on the positions alone, however FIRE
+  // moved them, so the contacts are those of a rebuild every step.
   void refresh_forces() {
-    cells_.build(s_, r_max_);
+    cells_.update(s_);
     compute_forces<Model>(s_, cells_, p_, force_);
   }
 
@@ -105,7 +108,6 @@ template <class Model, class T> class Fire {
   Params p_;
   T dt_, dt_max_, alpha_;
   std::size_t downhill_ = 0;  // steps with P > 0 since the last P <= 0
-  T r_max_;
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
 };
