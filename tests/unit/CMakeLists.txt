@@ -18,3 +18,10 @@ target_link_libraries(unit_tests PRIVATE veridem_core veridem_reference rapidche
 veridem_precompile(unit_tests PROPERTIES)
 
 gtest_discover_tests(unit_tests PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")
+
+# Its own program: test_step_allocations.cpp replaces the global operator new.
+add_executable(allocation_tests test_step_allocations.cpp)
+target_include_directories(allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(allocation_tests PRIVATE veridem_core GTest::gtest_main)
+veridem_precompile(allocation_tests TESTS)
+gtest_discover_tests(allocation_tests PROPERTIES LABELS default)
