@@ -1,7 +1,8 @@
 // Whole time steps of the paper's model on a jammed packing: particle-steps
 // per second in every precision, the cost of each effect, the scaling with
 // N, and the bare contact arithmetic per precision (what a wider type costs
-// without any pair search or memory traffic around it).
+// without any pair search or memory traffic around it: the spring alone, and
+// the paper's spring and dashpot).
 //
 //   build/bin/bench_steps PACKING.h5 [SMALL_PACKING.h5] [benchmark flags]
 //
@@ -20,7 +21,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdio>
+#include <numeric>
+#include <random>
 #include <string>
 
 namespace veridem {
@@ -66,24 +71,70 @@ System<double> tiled(const System<double>& s, int n) {
   return out;
 }
 
-// The spring's arithmetic on a fixed list of branch vectors, in T: norm,
-// normal, force, accumulated; no pair search, no scatter to particles.
-template <class T> void bare_kernel(benchmark::State& state, const System<double>& s) {
-  std::vector<Vec3<T>> branch;
+// s with its particles in another order: `shuffled` (a random permutation,
+// the order of a packing generated at random) or `morton` (sorted along the
+// Z-order curve of cells 2.2 r_max wide: neighbours in space close in
+// memory, in every direction).  What spatial reordering would buy.
+std::uint64_t morton_key(const std::array<std::uint64_t, 3>& c) {
+  std::uint64_t key = 0;
+  for (int bit = 0; bit < 21; ++bit)
+    for (int k = 0; k < 3; ++k) key |= ((c[k] >> bit) & 1u) << (3 * bit + k);
+  return key;
+}
+
+System<double> reordered(const System<double>& s, const std::string& how) {
+  const std::size_t n = s.particles.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (how == "shuffled") {
+    std::mt19937_64 random(5);
+    std::shuffle(order.begin(), order.end(), random);
+  } else {
+    const double width = 2.2 * *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
+    std::vector<std::uint64_t> key(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::array<std::uint64_t, 3> c;
+      for (int k = 0; k < 3; ++k) c[k] = std::uint64_t(std::max(0.0, s.particles.position[i][k] / width));
+      key[i] = morton_key(c);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  }
+  System<double> out;
+  out.box = s.box;
+  for (std::size_t i : order) {
+    out.particles.position.push_back(s.particles.position[i]);
+    out.particles.velocity.push_back(s.particles.velocity[i]);
+    out.particles.radius.push_back(s.particles.radius[i]);
+    out.particles.mass.push_back(s.particles.mass[i]);
+  }
+  return out;
+}
+
+// The contact arithmetic on a fixed list of branch vectors, in T, with no
+// pair search and no scatter to particles: the spring alone (norm, normal,
+// force, accumulated) or, with `dashpot`, the paper's law (also the overlap
+// rate from the relative velocity and the dashpot force), the arithmetic
+// that Steps/<T> does per contact.
+template <class T> void bare_kernel(benchmark::State& state, const System<double>& s, bool dashpot) {
+  std::vector<Vec3<T>> branch, relative_velocity;
   std::vector<T> reach;
   CellList<double> cells;
   cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
   cells.for_each_overlapping_pair(s, [&](std::size_t i, std::size_t j, const Vec3<double>& l) {
     branch.push_back(l.cast<T>());
+    relative_velocity.push_back((s.particles.velocity[j] - s.particles.velocity[i]).cast<T>());
     reach.push_back(T(s.particles.radius[i]) + T(s.particles.radius[j]));
   });
-  const T k = 100000000;
+  const T k = 100000000, gamma = 1;
   for (auto _ : state) {
     Vec3<T> total = Vec3<T>::Zero();
     for (std::size_t c = 0; c < branch.size(); ++c) {
       using std::sqrt;
       const T d = sqrt(branch[c].squaredNorm());
-      total += (k * (reach[c] - d)) * (branch[c] / d);
+      const Vec3<T> n = branch[c] / d;
+      T f = k * (reach[c] - d);
+      if (dashpot) f += gamma * -n.dot(relative_velocity[c]);
+      total += f * n;
     }
     benchmark::DoNotOptimize(total);
   }
@@ -96,10 +147,11 @@ template <class T> void register_precision(const std::string& file) {
     static const System<T> s = read_state<T>(file);
     steps<Paper, T>(st, s);
   })->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark(("BareKernel/" + name).c_str(), [file](benchmark::State& st) {
-    static const System<double> s = read_state<double>(file);
-    bare_kernel<T>(st, s);
-  })->Unit(benchmark::kMicrosecond);
+  for (const bool dashpot : {false, true})
+    benchmark::RegisterBenchmark(((dashpot ? "BareKernelPaper/" : "BareKernel/") + name).c_str(), [file, dashpot](benchmark::State& st) {
+      static const System<double> s = read_state<double>(file);
+      bare_kernel<T>(st, s, dashpot);
+    })->Unit(benchmark::kMicrosecond);
 }
 
 void register_all(const std::string& packing, const std::string& small) {
@@ -116,12 +168,17 @@ void register_all(const std::string& packing, const std::string& small) {
   benchmark::RegisterBenchmark("Effects/spring+dashpot+background", [](benchmark::State& st) { steps<Paper, double>(st, s); })
       ->Unit(benchmark::kMillisecond);
   if (small.empty()) return;
-  for (int n = 1; n <= 5; ++n) {
-    benchmark::RegisterBenchmark(("Scaling/" + std::to_string(n * n * n) + "x").c_str(), [small, n](benchmark::State& st) {
-      const System<double> s = tiled(read_state<double>(small), n);
-      steps<Paper, double>(st, s);
-    })->Unit(benchmark::kMillisecond);
-  }
+  // The tiles in their own order (each tile's particles together), and the
+  // same systems shuffled or sorted along a Z-order curve.
+  for (const char* how : {"tiles", "shuffled", "morton"})
+    for (int n = 1; n <= 5; ++n) {
+      const std::string name = "Scaling/" + std::string(how) + "/" + std::to_string(n * n * n) + "x";
+      benchmark::RegisterBenchmark(name.c_str(), [small, n, how](benchmark::State& st) {
+        const System<double> tiles = tiled(read_state<double>(small), n);
+        if (std::string(how) == "tiles") steps<Paper, double>(st, tiles);
+        else steps<Paper, double>(st, reordered(tiles, how));
+      })->Unit(benchmark::kMillisecond);
+    }
 }
 
 }  // namespace
