@@ -12,6 +12,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev libssl-dev
   python3-numpy python3-h5py python3-matplotlib
   lammps openmpi-bin  # the first code judged against the golden set (docs/lammps.md)
+  clang libclang-rt-14-dev  # libFuzzer and its sanitizers, for scripts/fuzz (docs/hard-cases.md)
 )
 
 missing=()

@@ -22,3 +22,8 @@ set_tests_properties(mutation_catalogue PROPERTIES LABELS default)
 # The includes of src/veridem point down the layers of docs/layers.md.
 add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers)
 set_tests_properties(layers PROPERTIES LABELS default)
+
+# What the fuzzers found (tests/fuzz/regressions/, scripts/fuzz) stays refused
+# cleanly by the normal build.
+add_test(NAME fuzz_regressions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/fuzz/test_regressions.py $<TARGET_FILE:veridem>)
+set_tests_properties(fuzz_regressions PROPERTIES LABELS default)

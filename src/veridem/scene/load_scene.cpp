@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -120,9 +121,16 @@ constexpr std::string_view time_step_keys[] = {"seconds", "tc_divisor"};
 constexpr std::string_view output_keys[] = {"file", "sample_every"};
 void nonzero(const Reader& r, const Number& n, const std::string& key) { require(r, n, n.value != 0, key, "must not be 0"); }
 
+// The node's integer, or none if it is not a TOML integer.  (toml++'s
+// value<int64_t>() would also convert a float node, and a float beyond the
+// int64 range is undefined behaviour there: found by fuzz_scene.)
+std::optional<std::int64_t> integer_of(const toml::node& n) {
+  return n.is_integer() ? n.value<std::int64_t>() : std::nullopt;
+}
+
 std::size_t positive_count(const Reader& r, const toml::node& n, const std::string& key) {
-  const auto v = n.value<std::int64_t>();
-  if (!n.is_integer() || !v || *v < 1) r.fail(n, "'" + key + "' must be an integer >= 1");
+  const auto v = integer_of(n);
+  if (!v || *v < 1) r.fail(n, "'" + key + "' must be an integer >= 1");
   return static_cast<std::size_t>(*v);
 }
 
@@ -215,8 +223,8 @@ void read_particles(const Reader& r, const toml::table& t, const SourcePlace& at
   const toml::node* list = t.get("list");
   if (!count == !list) r.fail(at, "[particles] needs exactly one of 'count' (with 'radius') or 'list'");
   if (count) {
-    const auto n = count->value<std::int64_t>();
-    if (!count->is_integer() || !n || *n < 2) r.fail(*count, "'count' must be an integer >= 2");
+    const auto n = integer_of(*count);
+    if (!n || *n < 2) r.fail(*count, "'count' must be an integer >= 2");
     p.count = static_cast<std::size_t>(*n);
     const toml::node* radius = t.get("radius");
     if (!radius) r.fail(at, "missing key 'radius' in [particles] (a table: distribution, mean, width_ratio)");
@@ -471,8 +479,8 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   scene.path = path;
   scene.source_text = text;
   if (const toml::node* seed = root.get("seed")) {
-    const auto v = seed->value<std::int64_t>();
-    if (!seed->is_integer() || !v || *v < 0) r.fail(*seed, "'seed' must be a non-negative integer");
+    const auto v = integer_of(*seed);
+    if (!v || *v < 0) r.fail(*seed, "'seed' must be a non-negative integer");
     scene.seed = static_cast<std::uint64_t>(*v);
   }
   if (const toml::node* p = root.get("precision")) {
