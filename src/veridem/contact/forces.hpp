@@ -36,19 +36,31 @@ void for_each_contact(const System<T>& s, const CellList<T>& cells, const typena
   });
 }
 
-// Total force on every particle: contact forces plus body effects.
-template <class Model, class T>
-void compute_forces(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
-                    std::vector<Vec3<T>>& force) {
+// Keeps every contact (the default of compute_forces).
+struct KeepEveryContact {
+  template <class T> constexpr bool operator()(std::size_t, std::size_t, const PairGeometry<T>&) const { return true; }
+};
+
+// Total force on every particle: contact forces plus body effects.  Returns
+// the deepest overlap (0 without contacts), which the run guard screens
+// (integrate/velocity_verlet.hpp).  `keep(i, j, geometry)` may drop a
+// contact before its force is applied.
+template <class Model, class T, class Keep = KeepEveryContact>
+T compute_forces(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
+                 std::vector<Vec3<T>>& force, Keep keep = {}) {
+  T deepest = 0;
   force.assign(s.particles.size(), Vec3<T>::Zero());
   for_each_contact<Model>(s, cells, p, [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
                                           const T& f_n) {
+    if (!keep(i, j, g)) return;
     const Vec3<T> f = f_n * g.normal;
     force[i] -= f;
     force[j] += f;
+    if (g.overlap > deepest) deepest = g.overlap;
   });
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     Model::add_body_forces(force[i], s.particles.velocity[i], p);
+  return deepest;
 }
 
 }  // namespace veridem

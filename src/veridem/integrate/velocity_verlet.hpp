@@ -12,6 +12,7 @@
 #pragma once
 
 #include "veridem/contact/forces.hpp"
+#include "veridem/contact/overlap_limit.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -34,6 +35,9 @@ template <class Model, class T> class Simulation {
   const CellList<T>& cells() const { return cells_; }
   const std::vector<Vec3<T>>& forces() const { return force_; }
   const T& dt() const { return dt_; }
+  // The first pair beyond the overlap limit in the last force evaluation
+  // (contact/overlap_limit.hpp); read by the run guard.
+  const OverlapAlarm& overlap_alarm() const { return alarm_; }
 
  private:
   void deform_box() {
@@ -59,7 +63,34 @@ template <class Model, class T> class Simulation {
 
   void refresh_forces() {
     cells_.update(s_);  // rebuilds the neighbour list only when needed
-    compute_forces<Model>(s_, cells_, p_, force_);
+    screened_forces();
+  }
+
+  // The forces, and the overlap alarm at the cost of one comparison per
+  // contact: only when the deepest overlap exceeds the smallest radius of
+  // the system (never in a healthy packing of moderate polydispersity) are
+  // the pairs tested against their own limit.
+  void screened_forces() {
+    alarm_ = {};
+    if (compute_forces<Model>(s_, cells_, p_, force_) > r_min_) [[unlikely]] examine_deep_contacts();
+  }
+
+  // Raises the alarm for the first pair beyond its limit.  Coincident centres
+  // (|l| = 0) have no normal (pair_geometry divides by |l|: 0/0), so their
+  // force came out NaN: the forces are recomputed without them, which is
+  // deterministic and NaN-free; such a pair overlaps by r_i + r_j, beyond
+  // the limit, so the alarm names it and the run stops at this step.
+  void examine_deep_contacts() {
+    const auto& r = s_.particles.radius;
+    bool coincident = false;
+    for_each_contact<Model>(s_, cells_, p_, [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
+                                                const T&) {
+      if (!alarm_.raised && beyond_overlap_limit(g.overlap, r[i], r[j])) alarm_ = {true, i, j};
+      coincident = coincident || !(g.distance > 0);
+    });
+    if (coincident)
+      compute_forces<Model>(s_, cells_, p_, force_,
+                            [](std::size_t, std::size_t, const PairGeometry<T>& g) { return g.distance > 0; });
   }
 
   System<T> s_;
@@ -67,6 +98,8 @@ template <class Model, class T> class Simulation {
   T dt_;
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
+  T r_min_;  // the smallest radius, for the overlap alarm
+  OverlapAlarm alarm_;
 };
 
 // The members other files call are defined outside the class, so that a file
@@ -75,8 +108,9 @@ template <class Model, class T> class Simulation {
 template <class Model, class T>
 Simulation<Model, T>::Simulation(System<T> system, Params params, T dt) : s_(std::move(system)), p_(std::move(params)), dt_(dt) {
   const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
   cells_.build(s_, r_max);
-  compute_forces<Model>(s_, cells_, p_, force_);
+  screened_forces();
 }
 
 template <class Model, class T> void Simulation<Model, T>::step() {
