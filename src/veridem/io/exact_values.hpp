@@ -13,6 +13,7 @@
 #include "veridem/io/h5_file.hpp"
 #include "veridem/linalg.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -23,8 +24,16 @@ template <class T> constexpr int expansion_terms() {
   return bits <= 53 ? 1 : (bits + 52) / 53;
 }
 
+// A non-finite x (the dump of a run stopped by its guard) is its double
+// followed by zeros.
 template <class T> std::vector<double> expansion(const T& x) {
+  using std::isfinite;
   std::vector<double> terms;
+  if (!isfinite(x)) {
+    terms.assign(expansion_terms<T>(), 0.0);
+    terms[0] = static_cast<double>(x);
+    return terms;
+  }
   T rest = x;
   for (int k = 0; k < expansion_terms<T>(); ++k) {
     terms.push_back(static_cast<double>(rest));

@@ -92,9 +92,11 @@ template <class T> void write_probes(const h5::Node& g, const std::vector<ProbeR
   }
 }
 
+// fault: why the run stopped, for the dump of a run its guard stopped
+// (protocol/run_guard.hpp); written as the root attribute "fault" if given.
 template <class T>
 void write_run(const std::string& path, const Scene& scene, const std::vector<StageRecord<T>>& records, const T& dt,
-               const T& k_star) {
+               const T& k_star, const std::string& fault = "") {
   h5::OutputFile file(path);
   const h5::Node root = file.root();
   root.attribute("format", "veridem-run");
@@ -107,6 +109,7 @@ void write_run(const std::string& path, const Scene& scene, const std::vector<St
   root.attribute("dt", to_decimal(dt));
   root.attribute("k_star", static_cast<double>(k_star));
   root.string("scene", scene.source_text);
+  if (!fault.empty()) root.attribute("fault", fault);
   const h5::Node stages = root.group("stages");
   for (const auto& r : records) {
     const h5::Node g = stages.group(r.name);
@@ -121,7 +124,8 @@ void write_run(const std::string& path, const Scene& scene, const std::vector<St
 
 // Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
 #define VERIDEM_WRITE_RUN(how, T) \
-  how template void write_run<T>(const std::string&, const Scene&, const std::vector<StageRecord<T>>&, const T&, const T&);
+  how template void write_run<T>(const std::string&, const Scene&, const std::vector<StageRecord<T>>&, const T&, const T&, \
+                                 const std::string&);
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_WRITE_RUN, extern)
 
 }  // namespace veridem

@@ -19,9 +19,32 @@ template <class T> Snapshot<double> to_double(const Snapshot<T>& s) {
   return d;
 }
 
+// A run its guard stopped: the dump (when the run writes a file) and the
+// message the user sees (docs/hard-cases.md).  The output file is not written.
+template <class T> std::runtime_error stopped_run(const Scene& scene, const RunOptions& options, const RunFault<T>& fault) {
+  if (options.output_file.empty()) return std::runtime_error(fault.what());
+  const std::string dump = fault_dump_path(options.output_file), not_written = options.output_file + " was not written";
+  try {
+    write_run(dump, scene, fault.records, fault.dt, fault.k_star, fault.what());
+  } catch (const std::exception& e) {
+    return std::runtime_error(std::string(fault.what()) + "\nthe dump " + dump + " could not be written (" + e.what() +
+                              "); " + not_written);
+  }
+  return std::runtime_error(std::string(fault.what()) + "\nthe stages so far and the state at that step are in " + dump +
+                            " (docs/hard-cases.md); " + not_written);
+}
+
+template <class T> StagedRun<T> guarded_stages(const Scene& scene, const RunOptions& options, Progress& progress) {
+  try {
+    return run_scene_stages<T>(scene, progress);
+  } catch (const RunFault<T>& fault) {
+    throw stopped_run(scene, options, fault);
+  }
+}
+
 template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions& options) {
   Progress progress(options.progress);
-  const StagedRun<T> run = run_scene_stages<T>(scene, progress);
+  const StagedRun<T> run = guarded_stages<T>(scene, options, progress);
   const std::vector<StageRecord<T>>& records = run.records;
   const T dt = run.dt, k_star = run.k_star;
   if (!options.output_file.empty()) write_run(options.output_file, scene, records, dt, k_star);

@@ -25,7 +25,16 @@ template <class M, class T> StagedRun<T> run_stages(const Scene& scene, Progress
                                  relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")}};
   StageRunner<M, T> runner(sim, scene.output.sample_every, probes, progress);
   StagedRun<T> out{{}, start.dt, start.k_star};
-  for (std::size_t i = 0; i < scene.stages.size(); ++i) out.records.push_back(runner.run(scene.stages[i], i + 1));
+  for (std::size_t i = 0; i < scene.stages.size(); ++i) {
+    try {
+      out.records.push_back(runner.run(scene.stages[i], i + 1));
+    } catch (RunFault<T>& fault) {  // the stages before the stopped one, for the dump
+      fault.records.insert(fault.records.begin(), out.records.begin(), out.records.end());
+      fault.dt = out.dt;
+      fault.k_star = out.k_star;
+      throw;
+    }
+  }
   return out;
 }
 

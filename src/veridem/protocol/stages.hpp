@@ -22,6 +22,8 @@
 
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/protocol/progress.hpp"
+#include "veridem/protocol/run_fault.hpp"
+#include "veridem/protocol/run_guard.hpp"
 #include "veridem/protocol/stage_schedule.hpp"
 #include "veridem/relax/relax_loop.hpp"
 #include "veridem/records/stage_record.hpp"
@@ -65,12 +67,27 @@ template <class Model, class T> class StageRunner {
   void begin(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate) {
     progress_.begin_stage(record.name, steps);
     sim_.set_strain_rate(rate);
+    guard(record, 0, true);
     record.series.push_back(snapshot(sim_));
   }
-  // Progress, and a sample every sample_every steps and at the last.
+  // Progress, the guard, and a sample every sample_every steps and at the last.
   void after_step(StageRecord<T>& record, std::size_t step, std::size_t steps) {
     progress_.update(step, double(sim_.system().time));
+    guard(record, step, step % non_finite_check_every == 0 || sampled(step, steps));
     if (sampled(step, steps)) record.series.push_back(snapshot(sim_));
+  }
+  // Stops the run if the state is outside the model (protocol/run_guard.hpp),
+  // with the stage as recorded so far and the faulty state as its final state.
+  void guard(StageRecord<T>& record, std::size_t step, bool scan_values) {
+    const std::string problem = run_problem(sim_, scan_values);
+    if (problem.empty()) return;
+    progress_.end_stage();
+    const std::string message = "run stopped at step " + std::to_string(step) + " of stage " + record.name +
+                                " (t = " + brief_number(static_cast<double>(sim_.system().time)) + " s): " + problem;
+    record.steps = step;
+    record.outcome = "stopped: " + message;
+    record.final_state = sim_.system();
+    throw RunFault<T>(message, std::move(record));
   }
   bool sampled(std::size_t step, std::size_t steps) const { return step % sample_every_ == 0 || step == steps; }
   void end(StageRecord<T>& record, std::size_t steps) {
