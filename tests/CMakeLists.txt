@@ -8,6 +8,7 @@ add_subdirectory(physics)
 add_subdirectory(moduli)
 add_subdirectory(cli)
 add_subdirectory(golden)
+add_subdirectory(hard)
 
 # Studies: whole-protocol checks that take tens of minutes (label slow).
 add_test(NAME rate_halving COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/rate_halving.py $<TARGET_FILE:veridem>
