@@ -8,7 +8,8 @@ add_executable(hard_tests
   test_contact_extremes.cpp
   test_far_from_origin.cpp
   test_polydispersity.cpp
-  test_long_undamped_run.cpp)
+  test_long_undamped_run.cpp
+  test_overdamped.cpp)
 target_include_directories(hard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hard_tests PRIVATE veridem_core veridem_reference rapidcheck GTest::gtest_main)
 veridem_precompile(hard_tests PROPERTIES)
