@@ -26,11 +26,11 @@ template <class T> int contacts_of(const Simulation<Spring, T>& sim) {
   return n;
 }
 
-// r = 2^-10 m and centres 2^-7 and 2^-7 + 2^-9 m apart along x: every number
-// is exact, |l| = 2 r exactly, delta = 0: not a contact (contacts are
-// delta > 0), no force.  One ulp of the centre distance closer is a contact
-// (x_j on the other side of 2^-7, where the spacing is finer: 2^-7 - 2^-9
-// + ... is still exact).
+// r = 2^-10 m, centres at 2^-7 and 2^-7 + 2^-9 m along x: every number is
+// exact, |l| = 2 r exactly, delta = 0: not a contact (contacts are
+// delta > 0), no force.  With x_j one ulp lower it is a contact: l = x_j - x_i
+// is exact (Sterbenz), sqrt(l^2) = l exactly (a correctly rounded root of a
+// rounded square), so delta is that ulp and f = k delta exactly.
 TYPED_TEST(ContactExtremes, ExactlyTouchingIsNotAContactOneUlpCloserIs) {
   using T = TypeParam;
   const T r = T(1) / 1024, L = T(1) / 32, x0 = T(1) / 128;

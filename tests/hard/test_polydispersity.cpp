@@ -1,7 +1,7 @@
 // Extreme polydispersity, w = r_max / r_min = 10 and 30 (the paper: 3).
 // 300 spheres, radii uniform in [r_min, w r_min], placed without overlap at
-// volume fraction 0.3 (protocol/initial_state.hpp), speeds 1 m/s, the
-// paper's model.  Asserted:
+// volume fraction 0.3 (protocol/initial_state.hpp), velocity components up
+// to 10 m/s, the paper's model.  Asserted:
 //   * dt = t_c / 50 of the two LIGHTEST spheres (contact/time_step.hpp):
 //     every other pair is heavier, so its omega0 is lower and its own
 //     stability limit larger (omega0^2 = k / m_red falls with m_red);
