@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Every input the fuzzers found (tests/fuzz/regressions/) is refused cleanly
 by the normal build: exit status 2, a message that names the file, no
-signal, no sanitizer report.  candidate-*.h5 go to `veridem check`,
+signal, no hang (`veridem check` bounds its reading time; here 5 s).  candidate-*.h5 go to `veridem check`,
 scene-*.toml to `veridem run`.
 
     test_regressions.py VERIDEM
@@ -19,7 +19,7 @@ for name in inputs:
     path = os.path.join(here, name)
     with tempfile.TemporaryDirectory() as out:
         if name.startswith("candidate-"):
-            cmd = [veridem, "check", path]
+            cmd = [veridem, "check", path, "--time-limit", "5"]  # some damaged files make HDF5 hang
         elif name.startswith("scene-"):
             cmd = [veridem, "run", path, "-o", os.path.join(out, "run.h5")]
         else:

@@ -4,9 +4,12 @@
 
 #include <veridem_golden/veridem_golden.hpp>
 
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <unistd.h>
 
 namespace veridem::cli {
 namespace {
@@ -14,7 +17,33 @@ namespace {
 struct CheckArgs {
   std::string candidate, golden = "golden/v1";
   bool json = false;
+  unsigned time_limit = 300;
 };
+
+// HDF5 1.10 can loop forever on some damaged files (found by fuzz_candidate:
+// reading a variable-length string attribute never returns;
+// docs/hard-cases.md, "Fuzzing").  Reading is therefore bounded by an alarm:
+// when it rings, the file is reported as damaged and the command exits 2.
+// The handler makes only async-signal-safe calls, so the message is
+// formatted before the alarm is set.
+char stuck_message[2048];
+std::size_t stuck_length = 0;
+
+extern "C" void reading_is_stuck(int) {
+  const ssize_t written = write(STDERR_FILENO, stuck_message, stuck_length);
+  (void)written;
+  _exit(2);
+}
+
+void limit_reading_time(const std::string& candidate, unsigned seconds) {
+  const int n = std::snprintf(stuck_message, sizeof stuck_message,
+                              "veridem: error: %s: reading the files did not finish in %u s: HDF5 is stuck on a damaged "
+                              "file (--time-limit sets the limit)\n",
+                              candidate.c_str(), seconds);
+  stuck_length = n < 0 ? 0 : std::min(sizeof stuck_message - 1, static_cast<std::size_t>(n));
+  std::signal(SIGALRM, reading_is_stuck);
+  alarm(seconds);
+}
 
 }  // namespace
 
@@ -28,11 +57,18 @@ Command add_check_command(CLI::App& app) {
   check->add_option("candidate", args->candidate, "Candidate file (HDF5, format veridem-candidate)")->required();
   check->add_option("--golden", args->golden, "Folder of golden files (every *.h5 in it)")->capture_default_str();
   check->add_flag("--json", args->json, "Print the report as one JSON object");
+  check->add_option("--time-limit", args->time_limit, "Longest time to read the files [s]; beyond it the candidate is "
+                                                      "reported as damaged (exit 2)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   return [args]() {
     veridem_golden::Report report;
     try {
+      limit_reading_time(args->candidate, args->time_limit);
       report = veridem_golden::check_files(args->candidate, args->golden);
+      alarm(0);
     } catch (const std::exception& e) {  // every reading failure: a missing, unreadable or malformed file
+      alarm(0);
       std::fprintf(stderr, "veridem: error: %s\n", e.what());
       return 2;
     }
