@@ -8,7 +8,10 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <cerrno>
+#include <functional>
 #include <memory>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace veridem::cli {
@@ -45,6 +48,28 @@ void limit_reading_time(const std::string& candidate, unsigned seconds) {
   alarm(seconds);
 }
 
+// Damaged bytes can crash HDF5 itself (found by fuzz_candidate: a memcpy
+// beyond the global heap in H5HG_read).  The check therefore runs in a child
+// process, and a child killed by a signal is reported as a damaged file,
+// exit 2, as the Python module's command line does.
+int in_child_process(const std::string& candidate, const std::function<int()>& body) {
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child < 0) return body();  // no child to be had: check here
+  if (child == 0) {
+    const int status = body();
+    std::fflush(nullptr);
+    _exit(status);
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  std::fprintf(stderr, "veridem: error: %s: the HDF5 library crashed while reading it (signal %d): a damaged file\n",
+               candidate.c_str(), WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return 2;
+}
+
 }  // namespace
 
 Command add_check_command(CLI::App& app) {
@@ -62,19 +87,21 @@ Command add_check_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   return [args]() {
-    veridem_golden::Report report;
-    try {
-      limit_reading_time(args->candidate, args->time_limit);
-      report = veridem_golden::check_files(args->candidate, args->golden);
-      alarm(0);
-    } catch (const std::exception& e) {  // every reading failure: a missing, unreadable or malformed file
-      alarm(0);
-      std::fprintf(stderr, "veridem: error: %s\n", e.what());
-      return 2;
-    }
-    const std::string text = args->json ? veridem_golden::format_json(report) : veridem_golden::format_table(report);
-    std::fputs(text.c_str(), stdout);
-    return report.exit_status();
+    return in_child_process(args->candidate, [&args]() {
+      veridem_golden::Report report;
+      try {
+        limit_reading_time(args->candidate, args->time_limit);
+        report = veridem_golden::check_files(args->candidate, args->golden);
+        alarm(0);
+      } catch (const std::exception& e) {  // every reading failure: a missing, unreadable or malformed file
+        alarm(0);
+        std::fprintf(stderr, "veridem: error: %s\n", e.what());
+        return 2;
+      }
+      const std::string text = args->json ? veridem_golden::format_json(report) : veridem_golden::format_table(report);
+      std::fputs(text.c_str(), stdout);
+      return report.exit_status();
+    });
   };
 }
 
