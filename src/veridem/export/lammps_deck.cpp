@@ -59,7 +59,7 @@ void refuse_unexportable(const Scene& scene) {
 
 // veridem's step counts and rates (protocol/stage_schedule.hpp); a compress
 // stage starts from the volume fraction the earlier stages leave, so the box
-// strain is replayed step by step as velocity_verlet.hpp accumulates it.
+// strain follows it as velocity_verlet.hpp computes it (from the step count).
 std::vector<LammpsStage> lammps_stages(const Scene& scene, const System<double>& start, double dt) {
   PeriodicBox<double> box = start.box;
   double solid = 0;
@@ -79,7 +79,7 @@ std::vector<LammpsStage> lammps_stages(const Scene& scene, const System<double>&
       s.schedule = shear_schedule(sh->strain_rate.as<double>(), sh->deviatoric_strain.as<double>(), dt);
     }  // relax stages are refused before
     if (!s.schedule.strain_rate.isZero())
-      for (std::size_t step = 0; step < s.schedule.steps; ++step) box.strain += dt * s.schedule.strain_rate;
+      box.strain = strain_after_steps(box.strain, s.schedule.strain_rate, s.schedule.steps, dt);
     stages.push_back(s);
   }
   return stages;

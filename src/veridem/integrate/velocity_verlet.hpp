@@ -1,8 +1,9 @@
 // Velocity Verlet (kick-drift-kick) with the affine box deformation.
 //
 //   v(t+dt/2) = v(t) + dt/2 F(t)/m
-//   x(t+dt)   = x(t) + dt v(t+dt/2), then the box strains by rate*dt and
-//               every position is scaled with it (affine), then wrapped
+//   x(t+dt)   = x(t) + dt v(t+dt/2), then the box strains to
+//               eps(start of rate) + n dt rate after n steps at this rate
+//               and every position is scaled with it (affine), then wrapped
 //   F(t+dt)   = F(x(t+dt), v(t+dt/2))    velocity-dependent forces (dashpot,
 //               background) see the half-step velocity, as in LAMMPS
 //   v(t+dt)   = v(t+dt/2) + dt/2 F(t+dt)/m
@@ -13,8 +14,11 @@
 
 #include "veridem/contact/forces.hpp"
 #include "veridem/contact/overlap_limit.hpp"
+#include "veridem/integrate/motion.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace veridem {
@@ -24,6 +28,9 @@ template <class Model, class T> class Simulation {
   using Params = typename Model::template Params<T>;
 
   Simulation(System<T> system, Params params, T dt);
+  // Continues from motion() of an earlier simulation with the same params and dt.
+  Simulation(Motion<T> motion, Params params, T dt);
+  Motion<T> motion() const { return {s_, force_, strain_at_rate_start_, steps_at_rate_}; }
   void step();
   // Prescribed true strain rate of the box edges from now on [1/s].
   void set_strain_rate(const Vec3<T>& rate);
@@ -45,7 +52,8 @@ template <class Model, class T> class Simulation {
       wrap_positions();
       return;
     }
-    scale_affinely([&] { s_.box.strain += dt_ * s_.box.strain_rate; });
+    ++steps_at_rate_;
+    scale_affinely([&] { s_.box.strain = strain_after_steps(strain_at_rate_start_, s_.box.strain_rate, steps_at_rate_, dt_); });
   }
 
   template <class Change> void scale_affinely(Change&& change_strain) {
@@ -99,6 +107,9 @@ template <class Model, class T> class Simulation {
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
   T r_min_;  // the smallest radius, for the overlap alarm
+  // The box strain when the current strain rate was set, and the steps since.
+  Vec3<T> strain_at_rate_start_;
+  std::size_t steps_at_rate_ = 0;
   OverlapAlarm alarm_;
 };
 
@@ -106,11 +117,24 @@ template <class Model, class T> class Simulation {
 // which sees an explicit instantiation declaration of Simulation<Model, T>
 // (protocol/compiled_models.hpp) does not compile them again.
 template <class Model, class T>
-Simulation<Model, T>::Simulation(System<T> system, Params params, T dt) : s_(std::move(system)), p_(std::move(params)), dt_(dt) {
+Simulation<Model, T>::Simulation(System<T> system, Params params, T dt)
+    : s_(std::move(system)), p_(std::move(params)), dt_(dt), strain_at_rate_start_(s_.box.strain) {
   const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
   r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
   cells_.build(s_, r_max);
   screened_forces();
+}
+
+template <class Model, class T>
+Simulation<Model, T>::Simulation(Motion<T> motion, Params params, T dt)
+    : s_(std::move(motion.system)), p_(std::move(params)), dt_(dt), force_(std::move(motion.force)),
+      strain_at_rate_start_(motion.strain_at_rate_start), steps_at_rate_(motion.steps_at_rate) {
+  if (force_.size() != s_.particles.size())
+    throw std::invalid_argument("Simulation: " + std::to_string(force_.size()) + " forces for " +
+                                std::to_string(s_.particles.size()) + " particles");
+  const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  cells_.build(s_, r_max);
 }
 
 template <class Model, class T> void Simulation<Model, T>::step() {
@@ -128,11 +152,15 @@ template <class Model, class T> void Simulation<Model, T>::step() {
 
 template <class Model, class T> void Simulation<Model, T>::set_strain_rate(const Vec3<T>& rate) {
   s_.box.strain_rate = rate;
+  strain_at_rate_start_ = s_.box.strain;
+  steps_at_rate_ = 0;
   refresh_forces();  // the overlap rate includes the affine flow
 }
 
 template <class Model, class T> void Simulation<Model, T>::apply_strain(const Vec3<T>& strain) {
   scale_affinely([&] { s_.box.strain += strain; });
+  strain_at_rate_start_ = s_.box.strain;
+  steps_at_rate_ = 0;
   refresh_forces();
 }
 

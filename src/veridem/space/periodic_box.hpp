@@ -10,11 +10,13 @@
 
 #include "veridem/linalg.hpp"
 
+#include <cstddef>
+
 namespace veridem {
 
 template <class T> struct PeriodicBox {
   Vec3<T> reference_edges;           // L0, edges at zero strain [m]
-  Vec3<T> strain = Vec3<T>::Zero();  // accumulated true strain eps_d
+  Vec3<T> strain = Vec3<T>::Zero();  // true strain eps_d
   Vec3<T> strain_rate = Vec3<T>::Zero();  // current d eps_d / dt [1/s]
 
   Vec3<T> edges() const {
@@ -27,6 +29,15 @@ template <class T> struct PeriodicBox {
     return L.x() * L.y() * L.z();
   }
 };
+
+// The strain `steps` steps of dt after `origin` at a constant rate, from the
+// step count rather than summed step by step: the rounding stays that of one
+// product instead of growing with the number of steps (in float, summing
+// left a compression stage at volume fraction 0.60001 instead of 0.6).
+template <class T>
+Vec3<T> strain_after_steps(const Vec3<T>& origin, const Vec3<T>& rate, std::size_t steps, const T& dt) {
+  return origin + (T(steps) * dt) * rate;
+}
 
 // Minimum-image displacement from a to b, for positions inside the primary
 // cell (so each component of b - a lies in (-L, L)).  Valid for contacts
