@@ -9,7 +9,9 @@ add_executable(hard_tests
   test_far_from_origin.cpp
   test_polydispersity.cpp
   test_long_undamped_run.cpp
-  test_overdamped.cpp)
+  test_overdamped.cpp
+  test_box_strain.cpp
+  test_near_jamming.cpp)
 target_include_directories(hard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hard_tests PRIVATE veridem_core veridem_reference rapidcheck GTest::gtest_main)
 veridem_precompile(hard_tests PROPERTIES)
@@ -23,3 +25,5 @@ set_tests_properties(hard_long_undamped_run_ten_million_steps PROPERTIES LABELS 
 # nothing saved overwritten and no output written.
 add_test(NAME hard_guard_cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_guard_cli.py $<TARGET_FILE:veridem>)
 set_tests_properties(hard_guard_cli PROPERTIES LABELS default)
+add_test(NAME hard_checkpoint_resume COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_checkpoint_cli.py $<TARGET_FILE:veridem>)
+set_tests_properties(hard_checkpoint_resume PROPERTIES LABELS default)

@@ -13,6 +13,8 @@ namespace {
 struct RunArgs {
   std::string scene_path, output;
   bool quiet = false;
+  double checkpoint_every = 300;
+  bool resume = false;
 };
 
 void print_summary(const Scene& scene, const RunSummary& s, const std::string& output) {
@@ -56,6 +58,10 @@ Command add_run_command(CLI::App& app) {
   run->add_option("scene", args->scene_path, "Scene file (TOML, docs/scenes.md)")->required()->check(CLI::ExistingFile);
   run->add_option("-o,--output", args->output, "HDF5 output file (default: the scene's [output] file, else SCENE.h5)");
   run->add_flag("-q,--quiet", args->quiet, "No progress line");
+  run->add_option("--checkpoint-every", args->checkpoint_every,
+                  "Wall-clock seconds between checkpoints OUT.checkpoint.h5 (0: none; default 300); removed when the run ends")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("--resume", args->resume, "Continue from OUT.checkpoint.h5 of an interrupted run of the same scene");
   return [args]() {
     const std::optional<Scene> loaded = load_scene_or_report(args->scene_path);
     if (!loaded) return 2;
@@ -64,7 +70,18 @@ Command add_run_command(CLI::App& app) {
     if (output.empty()) output = scene.output.file;
     if (output.empty()) output = std::filesystem::path(args->scene_path).filename().replace_extension(".h5").string();
     check_writable(output);
-    const RunSummary summary = run_scene(scene, RunOptions{output, !args->quiet});
+    const std::string checkpoint = checkpoint_path(output);
+    if (args->resume && !std::filesystem::exists(checkpoint)) {
+      std::fprintf(stderr, "veridem run --resume: no checkpoint %s to continue from (a run writes one every "
+                           "--checkpoint-every seconds; docs/hard-cases.md)\n", checkpoint.c_str());
+      return 2;
+    }
+    if (!args->resume && std::filesystem::exists(checkpoint)) {
+      std::fprintf(stderr, "veridem run: %s exists, from an interrupted run: continue it with --resume, or delete it "
+                           "to start over\n", checkpoint.c_str());
+      return 2;
+    }
+    const RunSummary summary = run_scene(scene, RunOptions{output, !args->quiet, args->checkpoint_every, args->resume});
     print_summary(scene, summary, output);
     return 0;
   };

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace veridem::h5 {
@@ -122,12 +123,27 @@ Node OutputFile::root() const {
   return Node({check(H5Gopen2(file_.id(), "/", H5P_DEFAULT), "open the root group"), H5Gclose});
 }
 
+namespace {
+// Waits until the file's (or folder's) bytes are on the disk.
+void sync_to_disk(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw std::runtime_error("cannot open " + path + " to sync it to disk");
+  const int status = ::fsync(fd);
+  ::close(fd);
+  if (status != 0) throw std::runtime_error("cannot sync " + path + " to disk");
+}
+}  // namespace
+
+// Close, fsync, rename, fsync the folder: after a crash at any point the
+// destination holds either its old bytes or all of the new ones.
 void OutputFile::commit() {
   check_status(H5Fflush(file_.id(), H5F_SCOPE_GLOBAL), "flush " + temporary_);
   file_ = Handle();
+  sync_to_disk(temporary_);
   if (std::rename(temporary_.c_str(), destination_.c_str()) != 0)
     throw std::runtime_error("cannot rename " + temporary_ + " to " + destination_);
   committed_ = true;
+  sync_to_disk(std::filesystem::absolute(destination_).parent_path().string());
 }
 
 }  // namespace veridem::h5
@@ -238,6 +254,19 @@ double InputFile::read_float64_attribute(const std::string& object, const std::s
     throw error(description + " is not a float64 scalar");
   double value = 0;
   require(H5Aread(a.id(), H5T_NATIVE_DOUBLE, &value), "read " + description);
+  return value;
+}
+
+long long InputFile::read_integer_attribute(const std::string& object, const std::string& name) const {
+  SilentErrors quiet;
+  const Handle a = open_attribute(object, name);
+  const std::string description = "attribute " + name + " of " + object;
+  const Handle type(require(H5Aget_type(a.id()), "read the type of " + description), H5Tclose);
+  const Handle space(require(H5Aget_space(a.id()), "read the shape of " + description), H5Sclose);
+  if (H5Tget_class(type.id()) != H5T_INTEGER || H5Sget_simple_extent_npoints(space.id()) != 1)
+    throw error(description + " is not an integer scalar");
+  long long value = 0;
+  require(H5Aread(a.id(), H5T_NATIVE_LLONG, &value), "read " + description);
   return value;
 }
 

@@ -1,7 +1,7 @@
 // The one place veridem touches HDF5 (C API, RAII).
 //
 // A file is written under a temporary name beside its destination and
-// renamed over it only by commit(): a failed or interrupted run never leaves
+// renamed over it only by commit() (after an fsync): a failed or interrupted run never leaves
 // a half-written file and never damages an existing one.  InputFile reads
 // one back; its errors name the file and the object.
 #pragma once
@@ -84,6 +84,7 @@ class InputFile {
   std::string read_string(const std::string& dataset) const;            // scalar, variable or fixed length
   std::string read_string_attribute(const std::string& object, const std::string& name) const;
   double read_float64_attribute(const std::string& object, const std::string& name) const;
+  long long read_integer_attribute(const std::string& object, const std::string& name) const;  // one value
   // Copies an object (a group with everything below it) into `destination` under `name`.
   void copy(const std::string& object, const Node& destination, const std::string& name) const;
 

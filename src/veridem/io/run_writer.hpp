@@ -9,6 +9,7 @@
 #include "veridem/scene/scene.hpp"
 #include "veridem/version.hpp"
 
+#include <array>
 #include <functional>
 
 namespace veridem {
@@ -52,6 +53,25 @@ template <class T> void write_state(const h5::Node& g, const System<T>& s) {
   write_exact(g, "time", std::vector<T>{s.time}, {});
 }
 
+// The observables of a probe's base state that the probe table stores
+// (io/run_reader.hpp reads them back through the same table).
+template <class T> struct ProbeBaseField {
+  const char* name;
+  const char* units;
+  T Snapshot<T>::*member;
+};
+template <class T> std::array<ProbeBaseField<T>, 9> probe_base_fields() {
+  return {{{"pressure", "Pa", &Snapshot<T>::pressure},
+           {"stress_dev", "Pa", &Snapshot<T>::stress_dev},
+           {"stress_dev_signed", "Pa", &Snapshot<T>::stress_dev_signed},
+           {"fabric_v", "1", &Snapshot<T>::fabric_v},
+           {"fabric_dev", "1", &Snapshot<T>::fabric_dev},
+           {"fabric_dev_signed", "1", &Snapshot<T>::fabric_dev_signed},
+           {"coordination", "1", &Snapshot<T>::coordination},
+           {"coordination_nonrattler", "1", &Snapshot<T>::coordination_nonrattler},
+           {"volume_fraction", "1", &Snapshot<T>::volume_fraction}}};
+}
+
 // The probes of a shear stage: one row per probe (docs/output-format.md).
 template <class T> void write_probes(const h5::Node& g, const std::vector<ProbeRecord<T>>& probes) {
   const std::size_t n = probes.size();
@@ -69,15 +89,8 @@ template <class T> void write_probes(const h5::Node& g, const std::vector<ProbeR
       .attribute("columns", "B, A1, A2, G (eq. 3; divide by k_star for the paper's units)");
   column("moduli_hessian", 4, [&](const auto& p, std::size_t k) { return moduli(p.hessian, k); }, "Pa")
       .attribute("columns", "B, A1, A2, G of the relaxed base state by the Hessian route; NaN: no rigid network");
-  column("pressure", 1, [](const auto& p, std::size_t) { return p.base.pressure; }, "Pa");
-  column("stress_dev", 1, [](const auto& p, std::size_t) { return p.base.stress_dev; }, "Pa");
-  column("stress_dev_signed", 1, [](const auto& p, std::size_t) { return p.base.stress_dev_signed; }, "Pa");
-  column("fabric_v", 1, [](const auto& p, std::size_t) { return p.base.fabric_v; }, "1");
-  column("fabric_dev", 1, [](const auto& p, std::size_t) { return p.base.fabric_dev; }, "1");
-  column("fabric_dev_signed", 1, [](const auto& p, std::size_t) { return p.base.fabric_dev_signed; }, "1");
-  column("coordination", 1, [](const auto& p, std::size_t) { return p.base.coordination; }, "1");
-  column("coordination_nonrattler", 1, [](const auto& p, std::size_t) { return p.base.coordination_nonrattler; }, "1");
-  column("volume_fraction", 1, [](const auto& p, std::size_t) { return p.base.volume_fraction; }, "1");
+  for (const ProbeBaseField<T>& field : probe_base_fields<T>())
+    column(field.name, 1, [&](const auto& p, std::size_t) { return p.base.*field.member; }, field.units);
   column("contacts_opened", 2, [](const auto& p, std::size_t k) { return double(p.result.modes[k].opened); }, "1");
   column("contacts_closed", 2, [](const auto& p, std::size_t k) { return double(p.result.modes[k].closed); }, "1");
   column("relaxed", 1, [](const auto& p, std::size_t) { return double(p.result.relaxed()); }, "1");
@@ -92,13 +105,21 @@ template <class T> void write_probes(const h5::Node& g, const std::vector<ProbeR
   }
 }
 
-// fault: why the run stopped, for the dump of a run its guard stopped
-// (protocol/run_guard.hpp); written as the root attribute "fault" if given.
+// One stage's record in its group (read back by io/run_reader.hpp).
+template <class T> void write_stage_record(const h5::Node& g, const StageRecord<T>& r) {
+  g.attribute("outcome", r.outcome);
+  g.attribute("steps", std::vector<long long>{static_cast<long long>(r.steps)});
+  detail::write_series(g.group("series"), r.series);
+  write_state(g.group("state"), r.final_state);
+  if (!r.probes.empty()) write_probes(g.group("probes"), r.probes);
+}
+
+// The contents of a run file below `root`; `fault`: why the run stopped, for
+// the dump of a run its guard stopped (protocol/run_guard.hpp), written as
+// the root attribute "fault" if given.
 template <class T>
-void write_run(const std::string& path, const Scene& scene, const std::vector<StageRecord<T>>& records, const T& dt,
-               const T& k_star, const std::string& fault = "") {
-  h5::OutputFile file(path);
-  const h5::Node root = file.root();
+void write_run_contents(const h5::Node& root, const Scene& scene, const std::vector<StageRecord<T>>& records, const T& dt,
+                        const T& k_star, const std::string& fault) {
   root.attribute("format", "veridem-run");
   root.attribute("format_version", std::vector<long long>{0, 1});
   root.attribute("generator", version_string());
@@ -111,14 +132,15 @@ void write_run(const std::string& path, const Scene& scene, const std::vector<St
   root.string("scene", scene.source_text);
   if (!fault.empty()) root.attribute("fault", fault);
   const h5::Node stages = root.group("stages");
-  for (const auto& r : records) {
-    const h5::Node g = stages.group(r.name);
-    g.attribute("outcome", r.outcome);
-    g.attribute("steps", std::vector<long long>{static_cast<long long>(r.steps)});
-    detail::write_series(g.group("series"), r.series);
-    write_state(g.group("state"), r.final_state);
-    if (!r.probes.empty()) write_probes(g.group("probes"), r.probes);
-  }
+  for (const auto& r : records) write_stage_record(stages.group(r.name), r);
+}
+
+// A run file at `path`, written whole or not at all (io/h5_file.hpp).
+template <class T>
+void write_run(const std::string& path, const Scene& scene, const std::vector<StageRecord<T>>& records, const T& dt,
+               const T& k_star, const std::string& fault = "") {
+  h5::OutputFile file(path);
+  write_run_contents(file.root(), scene, records, dt, k_star, fault);
   file.commit();
 }
 

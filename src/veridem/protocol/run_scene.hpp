@@ -5,6 +5,7 @@
 #include "veridem/scene/scene.hpp"
 
 #include <array>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,21 @@ struct RunSummary {
 struct RunOptions {
   std::string output_file;  // empty: write nothing
   bool progress = true;
+  // With an output file: a checkpoint beside it every checkpoint_every s of
+  // wall time (0: none), removed when the run ends (protocol/checkpoint.hpp);
+  // resume continues from it.
+  double checkpoint_every = 0;
+  bool resume = false;
 };
 
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
+
+// Where the checkpoints of a run writing `output` go: OUT.h5 -> OUT.checkpoint.h5.
+inline std::string checkpoint_path(const std::string& output) {
+  std::filesystem::path stem = output;
+  stem.replace_extension();
+  return stem.string() + ".checkpoint.h5";
+}
 
 // One per precision, in src/veridem/app/run_<precision>.cpp.
 template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions& options);

@@ -35,8 +35,10 @@ template <class T> std::runtime_error stopped_run(const Scene& scene, const RunO
 }
 
 template <class T> StagedRun<T> guarded_stages(const Scene& scene, const RunOptions& options, Progress& progress) {
+  const Checkpointing checkpoints{options.output_file.empty() ? "" : checkpoint_path(options.output_file),
+                                  options.checkpoint_every, options.resume};
   try {
-    return run_scene_stages<T>(scene, progress);
+    return run_scene_stages<T>(scene, progress, checkpoints);
   } catch (const RunFault<T>& fault) {
     throw stopped_run(scene, options, fault);
   }
@@ -47,7 +49,10 @@ template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions&
   const StagedRun<T> run = guarded_stages<T>(scene, options, progress);
   const std::vector<StageRecord<T>>& records = run.records;
   const T dt = run.dt, k_star = run.k_star;
-  if (!options.output_file.empty()) write_run(options.output_file, scene, records, dt, k_star);
+  if (!options.output_file.empty()) {
+    write_run(options.output_file, scene, records, dt, k_star);
+    std::filesystem::remove(checkpoint_path(options.output_file));  // the output holds all of it now
+  }
   RunSummary summary{double(dt), double(k_star), {}};
   auto doubles = [](const Moduli<T>& m) { return std::array<double, 4>{double(m.B), double(m.A1), double(m.A2), double(m.G)}; };
   for (const auto& r : records) {

@@ -39,10 +39,18 @@ namespace veridem {
 
 template <class Model, class T> class StageRunner {
  public:
-  StageRunner(Simulation<Model, T>& sim, std::size_t sample_every, const ProbeSettings<T>& probes, Progress& progress)
-      : sim_(sim), sample_every_(sample_every), probe_settings_(probes), progress_(progress) {}
+  // Called after every step's sampling with the stage's record so far, the
+  // step and the planned steps; a checkpoint writer decides whether to save.
+  using AfterStepHook = std::function<void(const StageRecord<T>&, std::size_t, std::size_t)>;
+
+  StageRunner(Simulation<Model, T>& sim, std::size_t sample_every, const ProbeSettings<T>& probes, Progress& progress,
+              AfterStepHook hook = {})
+      : sim_(sim), sample_every_(sample_every), probe_settings_(probes), progress_(progress), hook_(std::move(hook)) {}
 
   StageRecord<T> run(const Stage& stage, std::size_t index);
+  // Continues a stage interrupted after resume.step; the simulation holds
+  // the state of that step (Simulation's Motion constructor).
+  StageRecord<T> resume(const Stage& stage, StageResume<T> resume);
 
  private:
   // Integrates `steps` steps at the given strain rate, sampling every
@@ -50,8 +58,8 @@ template <class Model, class T> class StageRunner {
   // step and once after the last.
   template <class BeforeStep>
   void integrate(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate, BeforeStep&& before_step) {
-    begin(record, steps, rate);
-    for (std::size_t step = 0; step < steps;) {
+    const std::size_t first = begin(record, steps, rate);
+    for (std::size_t step = first; step < steps;) {
       before_step(step);
       sim_.step();
       ++step;
@@ -64,17 +72,28 @@ template <class Model, class T> class StageRunner {
     integrate(record, steps, rate, [](std::size_t) {});
   }
 
-  void begin(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate) {
+  // Sets the rate and samples the start, and returns 0; for a resumed stage
+  // (the rate already set) returns the step it was interrupted after.
+  std::size_t begin(StageRecord<T>& record, std::size_t steps, const Vec3<T>& rate) {
     progress_.begin_stage(record.name, steps);
+    if (resuming_) {
+      resuming_ = false;
+      return resume_step_;
+    }
     sim_.set_strain_rate(rate);
     guard(record, 0, true);
     record.series.push_back(snapshot(sim_));
+    return 0;
   }
+  // The planned steps of this stage: the resumed stage's own, since a plan
+  // made from the interrupted state would differ (compress).
+  std::size_t planned(std::size_t fresh) const { return resuming_ ? resume_planned_ : fresh; }
   // Progress, the guard, and a sample every sample_every steps and at the last.
   void after_step(StageRecord<T>& record, std::size_t step, std::size_t steps) {
     progress_.update(step, double(sim_.system().time));
     guard(record, step, step % non_finite_check_every == 0 || sampled(step, steps));
     if (sampled(step, steps)) record.series.push_back(snapshot(sim_));
+    if (hook_) hook_(record, step, steps);
   }
   // Stops the run if the state is outside the model (protocol/run_guard.hpp),
   // with the stage as recorded so far and the faulty state as its final state.
@@ -100,22 +119,25 @@ template <class Model, class T> class StageRunner {
   void run_stage(StageRecord<T>& record, const RunStage& stage) { fixed_box(record, stage.duration.as<T>()); }
 
   void fixed_box(StageRecord<T>& record, const T& duration) {
-    integrate(record, fixed_box_schedule(duration, sim_.dt()).steps, Vec3<T>::Zero());
+    integrate(record, planned(fixed_box_schedule(duration, sim_.dt()).steps), Vec3<T>::Zero());
     record.outcome = "ran " + std::to_string(record.steps) + " steps";
   }
 
   // Isotropic, to the target volume fraction exactly (protocol/stage_schedule.hpp).
   void run_stage(StageRecord<T>& record, const CompressStage& stage) {
     const StageSchedule<T> plan =
-        compress_schedule(snapshot(sim_).volume_fraction, stage.volume_fraction.as<T>(), stage.strain_rate.as<T>(), sim_.dt());
+        resuming_ ? StageSchedule<T>{resume_planned_, sim_.system().box.strain_rate}
+                  : compress_schedule(snapshot(sim_).volume_fraction, stage.volume_fraction.as<T>(), stage.strain_rate.as<T>(),
+                                      sim_.dt());
     integrate(record, plan.steps, plan.strain_rate);
-    record.outcome = "volume fraction " + to_decimal(record.series.back().volume_fraction);
+    // from the state, not the series: a resumed stage's samples came back rounded to double
+    record.outcome = "volume fraction " + to_decimal(snapshot(sim_).volume_fraction);
   }
 
   // Fixed box, through relax/relax_loop.hpp (the probes' loop too); the
   // state at the check that ends the stage is sampled.
   void run_stage(StageRecord<T>& record, const RelaxStage& stage) {
-    const std::size_t steps = fixed_box_schedule(stage.max_duration.as<T>(), sim_.dt()).steps;
+    const std::size_t steps = planned(fixed_box_schedule(stage.max_duration.as<T>(), sim_.dt()).steps);
     std::string criterion;
     std::function<bool()> relaxed_now;
     if (stage.unbalanced_force) {
@@ -130,10 +152,10 @@ template <class Model, class T> class StageRunner {
         return s.elastic_energy > 0 && s.kinetic_energy <= ratio * s.elastic_energy;
       };
     }
-    begin(record, steps, Vec3<T>::Zero());
+    const std::size_t first = begin(record, steps, Vec3<T>::Zero());
     const RelaxLoopEnd done = relax_loop(
         steps, stage.check_every, [&] { sim_.step(); }, relaxed_now,
-        [&](std::size_t step) { after_step(record, step, steps); });
+        [&](std::size_t step) { after_step(record, step, steps); }, first);
     if (done.settled && done.steps > 0 && !sampled(done.steps, steps)) record.series.push_back(snapshot(sim_));
     end(record, done.steps);
     record.outcome = (done.settled ? "relaxed: " : "max_duration reached before ") + criterion;
@@ -149,13 +171,13 @@ template <class Model, class T> class StageRunner {
 
   void shear(StageRecord<T>& record, const T& rate, const T& deviatoric, const T& probe_every) {
     using std::round;
-    const StageSchedule<T> plan = shear_schedule(rate, deviatoric, sim_.dt());
+    const StageSchedule<T> plan = shear_schedule(rate, deviatoric, sim_.dt());  // from the scene alone: no resume case
     const std::size_t steps = plan.steps;
     // probes k = 0 .. count-1 (the slack absorbs the rounding of e.g. 3 * 0.1 > 0.3)
     using std::floor;
     const std::size_t count =
         probe_every > 0 ? static_cast<std::size_t>(floor(deviatoric / probe_every * (1 + 8 * std::numeric_limits<T>::epsilon()))) + 1 : 0;
-    std::size_t next = 0;
+    std::size_t next = record.probes.size();  // those a resumed stage has taken
     auto maybe_probe = [&](std::size_t step) {
       while (next < count && static_cast<std::size_t>(round(T(next) * probe_every / deviatoric * T(steps))) == step) {
         record.probes.push_back(probe_here());
@@ -163,7 +185,7 @@ template <class Model, class T> class StageRunner {
       }
     };
     integrate(record, steps, plan.strain_rate, maybe_probe);
-    record.outcome = "eps_dev " + to_decimal(record.series.back().strain_dev);
+    record.outcome = "eps_dev " + to_decimal(snapshot(sim_).strain_dev);  // from the state, as in compress
     if (!record.probes.empty()) record.outcome += ", " + std::to_string(record.probes.size()) + " probes";
   }
 
@@ -185,6 +207,9 @@ template <class Model, class T> class StageRunner {
   std::size_t sample_every_;
   ProbeSettings<T> probe_settings_;
   Progress& progress_;
+  AfterStepHook hook_;
+  bool resuming_ = false;  // set by resume() until the stage's loop starts
+  std::size_t resume_step_ = 0, resume_planned_ = 0;
 };
 
 // Outside the class, so that a file which sees an explicit instantiation
@@ -192,6 +217,16 @@ template <class Model, class T> class StageRunner {
 template <class Model, class T> StageRecord<T> StageRunner<Model, T>::run(const Stage& stage, std::size_t index) {
   StageRecord<T> record;
   record.name = std::to_string(index) + "_" + stage.label;
+  std::visit([&](const auto& spec) { run_stage(record, spec); }, stage.spec);
+  record.final_state = sim_.system();
+  return record;
+}
+
+template <class Model, class T> StageRecord<T> StageRunner<Model, T>::resume(const Stage& stage, StageResume<T> resume) {
+  StageRecord<T> record = std::move(resume.record);
+  resuming_ = true;
+  resume_step_ = resume.step;
+  resume_planned_ = resume.planned_steps;
   std::visit([&](const auto& spec) { run_stage(record, spec); }, stage.spec);
   record.final_state = sim_.system();
   return record;

@@ -31,4 +31,11 @@ template <class T> struct StageRecord {
   std::vector<ProbeRecord<T>> probes;  // shear stages with probe_every
 };
 
+// Where an interrupted stage continues (protocol/checkpoint.hpp): its record
+// so far, after step `step` of `planned_steps` and that step's sampling.
+template <class T> struct StageResume {
+  StageRecord<T> record;
+  std::size_t step = 0, planned_steps = 0;
+};
+
 }  // namespace veridem

@@ -18,15 +18,18 @@ struct RelaxLoopEnd {
   std::size_t steps = 0;
 };
 
+// `taken` > 0 continues a loop that was interrupted (protocol/checkpoint.hpp)
+// after step `taken` and its after_step: the checks fall on the same steps.
 template <class Step, class Settled, class AfterStep>
 RelaxLoopEnd relax_loop(std::size_t max_steps, std::size_t check_every, Step&& step, Settled&& settled,
-                        AfterStep&& after_step) {
+                        AfterStep&& after_step, std::size_t taken = 0) {
   if (check_every == 0) throw std::invalid_argument("relax_loop: check_every must be at least 1");
-  if (settled()) return {true, 0};
-  for (std::size_t n = 1; n <= max_steps; ++n) {
+  auto check_due = [&](std::size_t n) { return n == 0 || n % check_every == 0 || n == max_steps; };
+  if (check_due(taken) && settled()) return {true, taken};
+  for (std::size_t n = taken + 1; n <= max_steps; ++n) {
     step();
     after_step(n);
-    if ((n % check_every == 0 || n == max_steps) && settled()) return {true, n};
+    if (check_due(n) && settled()) return {true, n};
   }
   return {false, max_steps};
 }
