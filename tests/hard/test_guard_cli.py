@@ -107,5 +107,23 @@ class GuardStopsTheRun(unittest.TestCase):
                 self.assertIn("position_expansion", h5["stages/3_run/state"])
 
 
+class MemoryRefusal(unittest.TestCase):
+    """A scene that needs more memory than the machine has is refused before
+    anything is allocated (docs/hard-cases.md, "Memory"): 2e9 particles need
+    about 2e9 x 336 B = 672 GB in double, beyond any machine this runs on."""
+
+    def test_huge_scene_is_refused_with_the_estimate(self):
+        with tempfile.TemporaryDirectory() as folder:
+            scene = os.path.join(folder, "huge.toml")
+            with open(scene, "w") as f:
+                f.write(VIOLENT_SCENE.replace("{precision}", "double").replace("count = 30", "count = 2000000000"))
+            out = os.path.join(folder, "huge.h5")
+            run = subprocess.run([VERIDEM, "run", scene, "-o", out, "-q"], capture_output=True, text=True, timeout=60)
+            self.assertNotEqual(run.returncode, 0)
+            self.assertIn(scene + ": a run of 2000000000 particles in double needs about 672 GB", run.stderr)
+            self.assertIn("GB available: refused before it starts", run.stderr)
+            self.assertEqual(os.listdir(folder), ["huge.toml"])
+
+
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])

@@ -1,0 +1,53 @@
+// How much memory a run will need, and refusing one the machine cannot hold
+// before anything is allocated (docs/hard-cases.md, "Memory").
+//
+// The estimate is the measured peak of a run, 336 bytes per particle in
+// double (docs/performance.md, "Peak memory"): about 42 values of 8 bytes,
+// scaled here to the size of the precision's value (16 for long double and
+// float128, more for bin50).  Sampled series and probe states come on top;
+// they are small unless a long run samples nearly every step.
+#pragma once
+
+#include "veridem/precision.hpp"
+
+#include <cstddef>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace veridem {
+
+inline double estimated_run_bytes(std::size_t particles, Precision precision) {
+  const std::size_t value_bytes = with_precision(precision, []<class T>() { return sizeof(T); });
+  constexpr double values_per_particle = 336.0 / 8;
+  return double(particles) * values_per_particle * double(value_bytes < 8 ? 8 : value_bytes);
+}
+
+// MemAvailable of /proc/meminfo [bytes]; none where the kernel does not say.
+inline std::optional<double> available_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kibibytes = 0;
+  std::string unit;
+  while (meminfo >> key >> kibibytes >> unit)
+    if (key == "MemAvailable:") return kibibytes * 1024;
+  return std::nullopt;
+}
+
+// Throws if a run of `particles` in `precision` would need more memory than is available.
+inline void refuse_if_out_of_memory(const std::string& scene_path, std::size_t particles, Precision precision) {
+  const std::optional<double> available = available_memory_bytes();
+  const double needed = estimated_run_bytes(particles, precision);
+  if (!available || needed <= *available) return;
+  std::ostringstream m;
+  m.precision(3);
+  m << scene_path << ": a run of " << particles << " particles in " << precision_names[static_cast<int>(precision)]
+    << " needs about " << needed / 1e9 << " GB (336 bytes per particle in double, scaled to the precision's "
+    << "values; docs/hard-cases.md), but the machine has " << *available / 1e9 << " GB available: refused before it "
+    << "starts";
+  throw std::runtime_error(m.str());
+}
+
+}  // namespace veridem
