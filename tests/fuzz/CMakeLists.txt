@@ -33,3 +33,16 @@ target_compile_definitions(fuzz_candidate PRIVATE VERIDEM_GOLDEN_DIRECTORY="${PR
 target_link_libraries(fuzz_candidate PRIVATE veridem_golden::veridem_golden)
 target_compile_options(fuzz_candidate PRIVATE ${fuzz_flags})
 target_link_options(fuzz_candidate PRIVATE ${fuzz_flags})
+
+add_executable(fuzz_run_file fuzz_run_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/veridem/io/h5_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/veridem/scene/load_scene.cpp
+  ${PROJECT_SOURCE_DIR}/src/veridem/scene/nearest_name.cpp
+  ${PROJECT_SOURCE_DIR}/src/veridem/contact/law_registry.cpp
+  ${PROJECT_SOURCE_DIR}/src/veridem/precision.cpp)
+target_compile_definitions(fuzz_run_file PRIVATE VERIDEM_RUN_SEED_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/run-seeds/scene.toml")
+target_include_directories(fuzz_run_file PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fuzz_run_file SYSTEM PRIVATE ${quadmath_include})
+target_link_libraries(fuzz_run_file PRIVATE veridem_flags Eigen3::Eigen Boost::headers tomlplusplus::tomlplusplus HDF5::HDF5 quadmath)
+target_compile_options(fuzz_run_file PRIVATE ${fuzz_flags})
+target_link_options(fuzz_run_file PRIVATE ${fuzz_flags})
