@@ -40,11 +40,17 @@ template <class T> T paper_dt(const System<T>& s) {
   return contact_duration(reduced_mass(m, m), T(100000000), T(1)) / 50;
 }
 
-// Steps the model on s; reports particle-steps per second and rebuilds.
-template <class M, class T> void steps(benchmark::State& state, const System<T>& s) {
-  Simulation<M, T> sim(s, make_params<M>(T(100000000), T(1), T(1) / 10), paper_dt(s));
+// Steps the model on s; reports particle-steps per second and rebuilds
+// (and, for the event scheme, substeps per step).
+template <class M, class T> void steps(benchmark::State& state, const System<T>& s, Scheme scheme = Scheme::velocity_verlet) {
+  Simulation<M, T> sim(s, make_params<M>(T(100000000), T(1), T(1) / 10), paper_dt(s), scheme);
   const std::size_t builds = sim.cells().builds();
-  for (auto _ : state) sim.step();
+  double substeps = 0;
+  for (auto _ : state) {
+    sim.step();
+    if (scheme == Scheme::rk4_events) substeps += double(sim.substeps());
+  }
+  if (scheme == Scheme::rk4_events) state.counters["substeps_per_step"] = substeps / double(state.iterations());
   const double n = double(s.particles.size());
   state.counters["particle_steps_per_s"] = benchmark::Counter(n * double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["ns_per_particle_step"] =
@@ -166,6 +172,11 @@ void register_all(const std::string& packing, const std::string& small) {
   benchmark::RegisterBenchmark("Effects/spring+dashpot", [](benchmark::State& st) { steps<SpringDashpot, double>(st, s); })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Effects/spring+dashpot+background", [](benchmark::State& st) { steps<Paper, double>(st, s); })
+      ->Unit(benchmark::kMillisecond);
+  // The event scheme on the same packing (docs/accuracy-cost.md), next to Steps/double.
+  benchmark::RegisterBenchmark("Schemes/velocity_verlet", [](benchmark::State& st) { steps<Paper, double>(st, s); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Schemes/rk4_events", [](benchmark::State& st) { steps<Paper, double>(st, s, Scheme::rk4_events); })
       ->Unit(benchmark::kMillisecond);
   if (small.empty()) return;
   // The tiles in their own order (each tile's particles together), and the

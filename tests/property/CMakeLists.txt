@@ -2,7 +2,8 @@ add_executable(property_tests
   test_precision_agreement.cpp
   test_restitution.cpp
   test_collision_cases.cpp
-  test_oblique_collision.cpp)
+  test_oblique_collision.cpp
+  test_event_scheme.cpp)
 target_include_directories(property_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(property_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
 veridem_precompile(property_tests PROPERTIES)

@@ -67,6 +67,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"unknown precision", replaced("\"double\"", "\"duoble\""), "s.toml:2:13: unknown precision 'duoble' (float, double, long_double, float128, bin50); did you mean 'double'?"},
         BadScene{"unknown effect", replaced("normal_dashpot = {", "normal_dashpod = {"), "s.toml:11:18: unknown effect 'normal_dashpod'; did you mean 'normal_dashpot'?"},
         BadScene{"unknown relaxation", good + "[probes]\nrelaxation = \"fir\"\n", "s.toml:19:14: unknown 'relaxation' 'fir' in [probes] (damped, fire); did you mean 'fire'?"},
+        BadScene{"unknown scheme", good + "[integrator]\nscheme = \"rk4_event\"\n", "s.toml:19:10: unknown 'scheme' 'rk4_event' in [integrator] (velocity_verlet, rk4_events); did you mean 'rk4_events'?"},
+        BadScene{"scheme not a string", good + "[integrator]\nscheme = 4\n", "s.toml:19:10: 'scheme' must be a string"},
+        BadScene{"unknown integrator key", good + "[integrator]\norder = 4\n", "unknown key 'order' in [integrator]"},
         BadScene{"unknown parameter", replaced("gamma = 1", "gama = 1"), "unknown key 'gama' in [effects.normal_dashpot]; did you mean 'gamma'?"},
         BadScene{"dashpot without spring", replaced("linear_spring = { k = 1e8 }", ""), "needs exactly one spring ('linear_spring', 'hertz_spring')"},
         BadScene{"two springs", replaced("linear_spring = { k = 1e8 }", "linear_spring = { k = 1e8 }\nhertz_spring = { effective_modulus = 1e9 }"), "needs exactly one spring"},
@@ -100,6 +103,13 @@ TEST(Scene, KeepsTheExactDecimalText) {
   // A quad run reads 0.1 from the text, not from the double nearest to it.
   EXPECT_NE(s.effect("normal_dashpot")->parameters.at("gamma").as<float128>(), float128(0.1));
   EXPECT_EQ(s.effect("normal_dashpot")->parameters.at("gamma").as<float128>(), float128(1) / 10);
+}
+
+// [integrator] scheme selects the scheme; without it, velocity Verlet.
+TEST(Scene, ReadsTheIntegratorScheme) {
+  EXPECT_EQ(parse_scene(good, "s.toml").scheme, Scheme::velocity_verlet);
+  EXPECT_EQ(parse_scene(good + "[integrator]\nscheme = \"rk4_events\"\n", "s.toml").scheme, Scheme::rk4_events);
+  EXPECT_EQ(parse_scene(good + "[integrator]\nscheme = \"velocity_verlet\"\n", "s.toml").scheme, Scheme::velocity_verlet);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ struct CollideInput {
   std::string v0 = "1";                      // approach speed [m/s]
   std::string dt_divisor = "5000";           // dt = t_c / dt_divisor (e converges at first order: docs/verification.md)
   std::string end = "overlap";               // or "force"
+  std::string scheme = "velocity_verlet";    // or "rk4_events" (integrate/scheme.hpp)
   Precision precision = Precision::double_;
 };
 

@@ -7,6 +7,7 @@
 #include "veridem/app/decimal_option.hpp"
 #include "veridem/protocol/collision.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 namespace veridem {
@@ -23,6 +24,9 @@ template <class T> CollideResult collide_in(const CollideInput& in) {
   const T v0 = decimal_option<T>(in.v0, "--v0", OptionRange::positive);
   const T divisor = decimal_option<T>(in.dt_divisor, "--dt-frac", OptionRange::positive);
   if (in.end != "overlap" && in.end != "force") throw std::invalid_argument("--end must be 'overlap' or 'force', not '" + in.end + "'");
+  const std::optional<Scheme> scheme = scheme_named(in.scheme);
+  if (!scheme) throw std::invalid_argument("--scheme must be 'velocity_verlet' or 'rk4_events', not '" + in.scheme + "'");
+  c.scheme = *scheme;
   c.m1 = sphere_volume(c.r1) * rho;
   c.m2 = sphere_volume(c.r2) * rho;
   const T m_red = reduced_mass(c.m1, c.m2);

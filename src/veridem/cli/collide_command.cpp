@@ -45,6 +45,9 @@ Command add_collide_command(CLI::App& app) {
   c->add_option("--end", in.end, "Contact end: overlap (paper) or force (never tensile)")
       ->check(CLI::IsMember({"overlap", "force"}))
       ->capture_default_str();
+  c->add_option("--scheme", in.scheme, "Integrator: velocity_verlet (LAMMPS's) or rk4_events (docs/accuracy-cost.md)")
+      ->check(CLI::IsMember({"velocity_verlet", "rk4_events"}))
+      ->capture_default_str();
   add_precision_option(*c, in.precision, "Precision of the simulation");
   c->add_flag("--json", a->json, "Print one JSON object (keys e, t_c, e_exact, t_c_exact, ...)");
   return [a]() {

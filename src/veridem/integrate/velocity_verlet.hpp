@@ -9,10 +9,15 @@
 //
 // Second order for conservative forces; the observed order with damping is
 // reported in docs/verification.md.
+//
+// A Simulation made with Scheme::rk4_events steps by integrate/event_rk4.hpp
+// instead (chosen at run time: docs/accuracy-cost.md).
 #pragma once
 
 #include "veridem/contact/forces.hpp"
 #include "veridem/contact/overlap_limit.hpp"
+#include "veridem/integrate/event_rk4.hpp"
+#include "veridem/integrate/scheme.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -23,7 +28,7 @@ template <class Model, class T> class Simulation {
  public:
   using Params = typename Model::template Params<T>;
 
-  Simulation(System<T> system, Params params, T dt);
+  Simulation(System<T> system, Params params, T dt, Scheme scheme = Scheme::velocity_verlet);
   void step();
   // Prescribed true strain rate of the box edges from now on [1/s].
   void set_strain_rate(const Vec3<T>& rate);
@@ -38,14 +43,18 @@ template <class Model, class T> class Simulation {
   // The first pair beyond the overlap limit in the last force evaluation
   // (contact/overlap_limit.hpp); read by the run guard.
   const OverlapAlarm& overlap_alarm() const { return alarm_; }
+  Scheme scheme() const { return scheme_; }
+  // Scheme::rk4_events only: the contact events of the last step, and its substeps.
+  const std::vector<ContactEvent<T>>& events() const { return events_.events(); }
+  std::size_t substeps() const { return events_.substeps(); }
 
  private:
-  void deform_box() {
+  void deform_box(const T& duration) {
     if (s_.box.strain_rate.isZero()) {
       wrap_positions();
       return;
     }
-    scale_affinely([&] { s_.box.strain += dt_ * s_.box.strain_rate; });
+    scale_affinely([&] { s_.box.strain += duration * s_.box.strain_rate; });
   }
 
   template <class Change> void scale_affinely(Change&& change_strain) {
@@ -72,8 +81,12 @@ template <class Model, class T> class Simulation {
   // the pairs tested against their own limit.
   void screened_forces() {
     alarm_ = {};
-    if (compute_forces<Model>(s_, cells_, p_, force_) > r_min_) [[unlikely]] examine_deep_contacts();
+    const T deepest = scheme_ == Scheme::velocity_verlet ? compute_forces<Model>(s_, cells_, p_, force_)
+                                                         : events_.start(s_, cells_, p_, force_);
+    if (deepest > r_min_) [[unlikely]] examine_deep_contacts();
   }
+
+  void event_step();
 
   // Raises the alarm for the first pair beyond its limit.  Coincident centres
   // (|l| = 0) have no normal (pair_geometry divides by |l|: 0/0), so their
@@ -96,6 +109,8 @@ template <class Model, class T> class Simulation {
   System<T> s_;
   Params p_;
   T dt_;
+  Scheme scheme_;
+  EventRk4<Model, T> events_;  // used by Scheme::rk4_events only
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
   T r_min_;  // the smallest radius, for the overlap alarm
@@ -106,7 +121,8 @@ template <class Model, class T> class Simulation {
 // which sees an explicit instantiation declaration of Simulation<Model, T>
 // (protocol/compiled_models.hpp) does not compile them again.
 template <class Model, class T>
-Simulation<Model, T>::Simulation(System<T> system, Params params, T dt) : s_(std::move(system)), p_(std::move(params)), dt_(dt) {
+Simulation<Model, T>::Simulation(System<T> system, Params params, T dt, Scheme scheme)
+    : s_(std::move(system)), p_(std::move(params)), dt_(dt), scheme_(scheme) {
   const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
   r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
   cells_.build(s_, r_max);
@@ -114,16 +130,25 @@ Simulation<Model, T>::Simulation(System<T> system, Params params, T dt) : s_(std
 }
 
 template <class Model, class T> void Simulation<Model, T>::step() {
+  if (scheme_ == Scheme::rk4_events) return event_step();
   auto& x = s_.particles.position;
   auto& v = s_.particles.velocity;
   const auto& m = s_.particles.mass;
   const std::size_t n = s_.particles.size();
   for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
   for (std::size_t i = 0; i < n; ++i) x[i] += dt_ * v[i];
-  deform_box();
+  deform_box(dt_);
   refresh_forces();
   for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
   s_.time += dt_;
+}
+
+template <class Model, class T> void Simulation<Model, T>::event_step() {
+  const T deepest = events_.step(s_, cells_, p_, force_, dt_, [&](const T& tau) { deform_box(tau); });
+  s_.time += dt_;
+  cells_.update(s_);  // for the observers, which search contacts in s_
+  alarm_ = {};
+  if (deepest > r_min_) [[unlikely]] examine_deep_contacts();
 }
 
 template <class Model, class T> void Simulation<Model, T>::set_strain_rate(const Vec3<T>& rate) {

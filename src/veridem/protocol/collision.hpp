@@ -15,40 +15,17 @@
 // Crossing times and u are interpolated linearly between the two steps that
 // bracket the crossing (second-order accurate for smooth crossings), so the
 // measurement converges with dt rather than being quantised to whole steps.
+// With Scheme::rk4_events the scheme's own event times are used instead
+// (protocol/collision_by_events.hpp), so the measurement keeps its order.
 #pragma once
 
-#include "veridem/integrate/velocity_verlet.hpp"
+#include "veridem/protocol/collision_by_events.hpp"
+#include "veridem/protocol/collision_setup.hpp"
 
 #include <stdexcept>
 #include <type_traits>
 
 namespace veridem {
-
-template <class T> struct CollisionSetup {
-  T r1, r2, m1, m2;
-  T gap;     // initial surface gap [m]
-  T v1, v2;  // initial velocities along +x [m/s]
-  T dt;
-};
-
-template <class T> struct CollisionMeasurement {
-  T t_start, t_c, e, e_separation, max_overlap;
-  std::size_t steps;
-};
-
-// Two spheres on the x axis, centred in the box.
-template <class T> System<T> collision_system(const CollisionSetup<T>& c) {
-  System<T> s;
-  const T edge = 4 * (c.r1 + c.r2);
-  s.box.reference_edges = Vec3<T>(edge, edge, edge);
-  const T distance = c.r1 + c.r2 + c.gap;
-  const T middle = edge / 2;
-  s.particles.position = {Vec3<T>(middle - distance / 2, middle, middle), Vec3<T>(middle + distance / 2, middle, middle)};
-  s.particles.velocity = {Vec3<T>(c.v1, 0, 0), Vec3<T>(c.v2, 0, 0)};
-  s.particles.radius = {c.r1, c.r2};
-  s.particles.mass = {c.m1, c.m2};
-  return s;
-}
 
 // `bound` is the longest the contact may take [s] after the spheres meet.
 template <class Model, class T>
@@ -56,6 +33,7 @@ CollisionMeasurement<T> measure_collision(const CollisionSetup<T>& c, const type
                                           const T& bound) {
   using Law = typename Model::contact_law;
   constexpr bool ends_at_zero_force = std::is_same_v<typename Law::end_rule, EndAtZeroForce>;
+  if (c.scheme == Scheme::rk4_events) return measure_collision_by_events<Model>(c, params, bound);
   Simulation<Model, T> sim(collision_system(c), params, c.dt);
   struct Sample {
     T time, overlap, rate, force;

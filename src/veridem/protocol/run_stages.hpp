@@ -19,7 +19,7 @@ template <class T> struct StagedRun {
 template <class M, class T> StagedRun<T> run_stages(const Scene& scene, Progress& progress) {
   const auto params = model_params<M, T>(scene);
   Start<T> start = starting_point<M, T>(scene, params);
-  Simulation<M, T> sim(std::move(start.system), params, start.dt);
+  Simulation<M, T> sim(std::move(start.system), params, start.dt, scene.scheme);
   const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
                                 {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),
                                  relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")}};

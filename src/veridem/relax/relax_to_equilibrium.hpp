@@ -82,7 +82,7 @@ RelaxationOutcome relax_to_equilibrium(Simulation<Model, T>& sim, const Equilibr
   if (criterion.method == RelaxationMethod::damped) return detail::relax<Model>(sim, criterion, max_steps);
   Fire<Model, T> fire(sim.system(), sim.params(), sim.dt());
   const RelaxationOutcome out = detail::relax<Model>(fire, criterion, max_steps);
-  sim = Simulation<Model, T>(fire.system(), sim.params(), sim.dt());
+  sim = Simulation<Model, T>(fire.system(), sim.params(), sim.dt(), sim.scheme());
   return out;
 }
 

@@ -109,7 +109,8 @@ void fraction(const Reader& r, const Number& n, const std::string& key) {
 }
 
 constexpr std::string_view top_keys[] = {"seed",      "precision", "start",  "particles", "box",
-                                         "effects",   "time_step", "probes", "stages",    "output"};
+                                         "effects",   "time_step", "probes", "stages",    "output",
+                                         "integrator"};
 constexpr std::string_view start_keys[] = {"file", "stage", "golden", "case"};
 constexpr std::string_view probe_keys[] = {"amplitude", "unbalanced_force", "max_duration", "relaxation"};
 constexpr std::string_view relaxation_methods[] = {"damped", "fire"};  // relax/relax_to_equilibrium.hpp
@@ -119,6 +120,7 @@ constexpr std::string_view listed_particle_keys[] = {"position", "velocity", "ra
 constexpr std::string_view box_keys[] = {"volume_fraction", "edges"};
 constexpr std::string_view time_step_keys[] = {"seconds", "tc_divisor"};
 constexpr std::string_view output_keys[] = {"file", "sample_every"};
+constexpr std::string_view integrator_keys[] = {"scheme"};
 void nonzero(const Reader& r, const Number& n, const std::string& key) { require(r, n, n.value != 0, key, "must not be 0"); }
 
 // The node's integer, or none if it is not a TOML integer.  (toml++'s
@@ -451,6 +453,21 @@ void read_probes(const Reader& r, const toml::table& t, Scene& scene) {
   }
 }
 
+void read_integrator(const Reader& r, const toml::table& t, Scene& scene) {
+  r.only_keys(t, "[integrator]", integrator_keys);
+  if (const toml::node* n = t.get("scheme")) {
+    const std::string name = r.string(*n, "scheme");
+    const std::optional<Scheme> scheme = scheme_named(name);
+    if (!scheme) {
+      std::string message = "unknown 'scheme' '" + name + "' in [integrator] (velocity_verlet, rk4_events)";
+      const std::string near = nearest_name(name, scheme_names);
+      if (!near.empty()) message += "; did you mean '" + near + "'?";
+      r.fail(*n, message);
+    }
+    scene.scheme = *scheme;
+  }
+}
+
 void read_output(const Reader& r, const toml::table& t, Scene& scene) {
   r.only_keys(t, "[output]", output_keys);
   if (const toml::node* f = t.get("file")) scene.output.file = r.string(*f, "file");
@@ -517,6 +534,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   if (!scene.start || root.get("time_step"))
     read_time_step(r, section("time_step"), r.place(*root.get("time_step")), scene);
   if (const toml::node* probes = root.get("probes")) read_probes(r, r.table(*probes, "probes"), scene);
+  if (const toml::node* integrator = root.get("integrator")) read_integrator(r, r.table(*integrator, "integrator"), scene);
   const toml::node* stages = root.get("stages");
   if (!stages) r.fail(top, "missing [[stages]]: a scene needs at least one stage");
   read_stages(r, *stages, scene);

@@ -4,6 +4,7 @@
 // The TOML layout is documented in docs/scenes.md.
 #pragma once
 
+#include "veridem/integrate/scheme.hpp"
 #include "veridem/precision.hpp"
 
 #include <array>
@@ -146,6 +147,7 @@ struct Scene {
   std::size_t model_index = 0;  // into Registry (contact/law_registry.hpp)
   TimeStepSpec time_step;  // with [start] and no [time_step]: the file's dt
   ProbeSpec probes;
+  Scheme scheme = Scheme::velocity_verlet;  // [integrator] scheme
   std::vector<Stage> stages;
   OutputSpec output;
 
