@@ -145,7 +145,7 @@ template <class Model, class T> void Simulation<Model, T>::step() {
 
 template <class Model, class T> void Simulation<Model, T>::event_step() {
   const T deepest = events_.step(s_, cells_, p_, force_, dt_, [&](const T& tau) { deform_box(tau); });
-  s_.time += dt_;
+  s_.time += dt_;  // the whole step (its substeps' times are in the events)
   cells_.update(s_);  // for the observers, which search contacts in s_
   alarm_ = {};
   if (deepest > r_min_) [[unlikely]] examine_deep_contacts();
