@@ -40,6 +40,8 @@
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/protocol/collision.hpp"
 #include "veridem/protocol/compiled_models.hpp"
+#include "veridem/protocol/run_stages.hpp"
+#include "veridem/scene/scene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -143,6 +145,50 @@ TEST(EventSchemeCollide, IsSelectedByTheSchemeOption) {
   EXPECT_LE(std::abs(r.t_c / double(x.t_c) - 1), 1e-5);
   in.scheme = "rk4";
   EXPECT_THROW(collide(in), std::invalid_argument);
+}
+
+// A scene with [integrator] scheme = "rk4_events" runs its stages with the
+// event scheme, also in a deforming box: 40 spheres randomised, compressed
+// to 0.62 (contacts start and end every step) and relaxed; every stage ends
+// as asked (a scheme that lost a contact's status or stalled in substeps
+// would stop the run or miss the target).
+TEST(EventSchemeScene, RunsEveryStage) {
+  const std::string text = R"(seed = 5
+[particles]
+count = 40
+density = 2000
+radius = { distribution = "uniform", mean = 1e-3, width_ratio = 3 }
+[box]
+volume_fraction = 0.3
+[effects]
+linear_spring = { k = 1e8 }
+normal_dashpot = { gamma = 1 }
+background_dissipation = { gamma_b = 0.1 }
+[time_step]
+tc_divisor = 50
+[integrator]
+scheme = "rk4_events"
+[[stages]]
+type = "randomise"
+speed = 1
+duration = 2e-6
+[[stages]]
+type = "compress"
+volume_fraction = 0.62
+strain_rate = 5000
+[[stages]]
+type = "relax"
+kinetic_to_elastic = 1e-2
+max_duration = 1e-4
+)";
+  const Scene scene = parse_scene(text, "rk4.toml");
+  ASSERT_EQ(scene.scheme, Scheme::rk4_events);
+  Progress quiet(false);
+  const StagedRun<double> run = run_scene_stages<double>(scene, quiet);
+  ASSERT_EQ(run.records.size(), 3u);
+  EXPECT_NEAR(run.records[1].series.back().volume_fraction, 0.62, 1e-3) << run.records[1].outcome;
+  EXPECT_GT(run.records[1].series.back().coordination, 0) << "a packing at 0.62 has contacts";
+  std::printf("compress: %s; relax: %s\n", run.records[1].outcome.c_str(), run.records[2].outcome.c_str());
 }
 
 }  // namespace
