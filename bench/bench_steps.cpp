@@ -16,6 +16,7 @@
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/io/state_reader.hpp"
+#include "veridem/protocol/collision_setup.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 
 #include <benchmark/benchmark.h>
@@ -178,6 +179,14 @@ void register_all(const std::string& packing, const std::string& small) {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Schemes/rk4_events", [](benchmark::State& st) { steps<Paper, double>(st, s, Scheme::rk4_events); })
       ->Unit(benchmark::kMillisecond);
+  // Two of the smallest spheres, 10 m/s apart, meeting once early on (then
+  // the background damping parts them slowly): the per-step cost of the
+  // schemes without a packing around them.
+  static const System<double> pair = collision_system(CollisionSetup<double>{
+      0.5e-3, 0.5e-3, sphere_volume(0.5e-3) * 2000, sphere_volume(0.5e-3) * 2000, 1e-5, 5, -5, 0});
+  benchmark::RegisterBenchmark("Schemes/two_spheres/velocity_verlet", [](benchmark::State& st) { steps<Paper, double>(st, pair); });
+  benchmark::RegisterBenchmark("Schemes/two_spheres/rk4_events",
+                               [](benchmark::State& st) { steps<Paper, double>(st, pair, Scheme::rk4_events); });
   if (small.empty()) return;
   // The tiles in their own order (each tile's particles together), and the
   // same systems shuffled or sorted along a Z-order curve.
