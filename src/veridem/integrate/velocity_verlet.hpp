@@ -10,11 +10,16 @@
 //
 // Second order for conservative forces; the observed order with damping is
 // reported in docs/verification.md.
+//
+// A Simulation made with Scheme::rk4_events steps by integrate/event_rk4.hpp
+// instead (chosen at run time: docs/accuracy-cost.md).
 #pragma once
 
 #include "veridem/contact/forces.hpp"
 #include "veridem/contact/overlap_limit.hpp"
+#include "veridem/integrate/event_rk4.hpp"
 #include "veridem/integrate/motion.hpp"
+#include "veridem/integrate/scheme.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -27,8 +32,9 @@ template <class Model, class T> class Simulation {
  public:
   using Params = typename Model::template Params<T>;
 
-  Simulation(System<T> system, Params params, T dt);
-  // Continues from motion() of an earlier simulation with the same params and dt.
+  Simulation(System<T> system, Params params, T dt, Scheme scheme = Scheme::velocity_verlet);
+  // Continues from motion() of an earlier velocity Verlet simulation with the
+  // same params and dt (the event scheme's contact set is not part of Motion).
   Simulation(Motion<T> motion, Params params, T dt);
   Motion<T> motion() const { return {s_, force_, strain_at_rate_start_, steps_at_rate_}; }
   void step();
@@ -45,8 +51,14 @@ template <class Model, class T> class Simulation {
   // The first pair beyond the overlap limit in the last force evaluation
   // (contact/overlap_limit.hpp); read by the run guard.
   const OverlapAlarm& overlap_alarm() const { return alarm_; }
+  Scheme scheme() const { return scheme_; }
+  // Scheme::rk4_events only: the contact events of the last step, and its substeps.
+  const std::vector<ContactEvent<T>>& events() const { return events_.events(); }
+  std::size_t substeps() const { return events_.substeps(); }
 
  private:
+  // The box at the end of a step: the strain from the step count
+  // (space/periodic_box.hpp, strain_after_steps), positions scaled with it.
   void deform_box() {
     if (s_.box.strain_rate.isZero()) {
       wrap_positions();
@@ -54,6 +66,16 @@ template <class Model, class T> class Simulation {
     }
     ++steps_at_rate_;
     scale_affinely([&] { s_.box.strain = strain_after_steps(strain_at_rate_start_, s_.box.strain_rate, steps_at_rate_, dt_); });
+  }
+  // A substep of the event scheme: `duration` of the rate; the step's end
+  // (deform_box) then sets the strain from the step count, a rescale by
+  // round-off.
+  void deform_box_by(const T& duration) {
+    if (s_.box.strain_rate.isZero()) {
+      wrap_positions();
+      return;
+    }
+    scale_affinely([&] { s_.box.strain += duration * s_.box.strain_rate; });
   }
 
   template <class Change> void scale_affinely(Change&& change_strain) {
@@ -80,8 +102,12 @@ template <class Model, class T> class Simulation {
   // the pairs tested against their own limit.
   void screened_forces() {
     alarm_ = {};
-    if (compute_forces<Model>(s_, cells_, p_, force_) > r_min_) [[unlikely]] examine_deep_contacts();
+    const T deepest = scheme_ == Scheme::velocity_verlet ? compute_forces<Model>(s_, cells_, p_, force_)
+                                                         : events_.start(s_, cells_, p_, force_);
+    if (deepest > r_min_) [[unlikely]] examine_deep_contacts();
   }
+
+  void event_step();
 
   // Raises the alarm for the first pair beyond its limit.  Coincident centres
   // (|l| = 0) have no normal (pair_geometry divides by |l|: 0/0), so their
@@ -104,6 +130,8 @@ template <class Model, class T> class Simulation {
   System<T> s_;
   Params p_;
   T dt_;
+  Scheme scheme_;
+  EventRk4<Model, T> events_;  // used by Scheme::rk4_events only
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
   T r_min_;  // the smallest radius, for the overlap alarm
@@ -117,8 +145,8 @@ template <class Model, class T> class Simulation {
 // which sees an explicit instantiation declaration of Simulation<Model, T>
 // (protocol/compiled_models.hpp) does not compile them again.
 template <class Model, class T>
-Simulation<Model, T>::Simulation(System<T> system, Params params, T dt)
-    : s_(std::move(system)), p_(std::move(params)), dt_(dt), strain_at_rate_start_(s_.box.strain) {
+Simulation<Model, T>::Simulation(System<T> system, Params params, T dt, Scheme scheme)
+    : s_(std::move(system)), p_(std::move(params)), dt_(dt), scheme_(scheme), strain_at_rate_start_(s_.box.strain) {
   const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
   r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
   cells_.build(s_, r_max);
@@ -127,7 +155,7 @@ Simulation<Model, T>::Simulation(System<T> system, Params params, T dt)
 
 template <class Model, class T>
 Simulation<Model, T>::Simulation(Motion<T> motion, Params params, T dt)
-    : s_(std::move(motion.system)), p_(std::move(params)), dt_(dt), force_(std::move(motion.force)),
+    : s_(std::move(motion.system)), p_(std::move(params)), dt_(dt), scheme_(Scheme::velocity_verlet), force_(std::move(motion.force)),
       strain_at_rate_start_(motion.strain_at_rate_start), steps_at_rate_(motion.steps_at_rate) {
   if (force_.size() != s_.particles.size())
     throw std::invalid_argument("Simulation: " + std::to_string(force_.size()) + " forces for " +
@@ -138,6 +166,7 @@ Simulation<Model, T>::Simulation(Motion<T> motion, Params params, T dt)
 }
 
 template <class Model, class T> void Simulation<Model, T>::step() {
+  if (scheme_ == Scheme::rk4_events) return event_step();
   auto& x = s_.particles.position;
   auto& v = s_.particles.velocity;
   const auto& m = s_.particles.mass;
@@ -148,6 +177,15 @@ template <class Model, class T> void Simulation<Model, T>::step() {
   refresh_forces();
   for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
   s_.time += dt_;
+}
+
+template <class Model, class T> void Simulation<Model, T>::event_step() {
+  const T deepest = events_.step(s_, cells_, p_, force_, dt_, [&](const T& tau) { deform_box_by(tau); });
+  deform_box();
+  s_.time += dt_;  // the whole step (its substeps' times are in the events)
+  cells_.update(s_);  // for the observers, which search contacts in s_
+  alarm_ = {};
+  if (deepest > r_min_) [[unlikely]] examine_deep_contacts();
 }
 
 template <class Model, class T> void Simulation<Model, T>::set_strain_rate(const Vec3<T>& rate) {

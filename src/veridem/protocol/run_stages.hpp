@@ -30,12 +30,16 @@ struct Checkpointing {
 template <class M, class T>
 StagedRun<T> run_stages(const Scene& scene, Progress& progress, const Checkpointing& checkpoints = {}) {
   const auto params = model_params<M, T>(scene);
+  // Motion holds velocity Verlet's state; the event scheme's contact set is not in it.
+  const bool checkpointable = scene.scheme == Scheme::velocity_verlet;
+  if (checkpoints.resume && !checkpointable)
+    throw std::runtime_error(scene.path + ": checkpoints and --resume are for the velocity_verlet scheme only");
   std::optional<RunCheckpoint<T>> resumed;
   if (checkpoints.resume) resumed = read_checkpoint<T>(checkpoints.file, scene);
   std::optional<Start<T>> start;
   if (!resumed) start = starting_point<M, T>(scene, params);
   Simulation<M, T> sim = resumed ? Simulation<M, T>(std::move(resumed->motion), params, resumed->dt)
-                                 : Simulation<M, T>(std::move(start->system), params, start->dt);
+                                 : Simulation<M, T>(std::move(start->system), params, start->dt, scene.scheme);
   const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
                                 {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),
                                  relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")}};
@@ -49,7 +53,7 @@ StagedRun<T> run_stages(const Scene& scene, Progress& progress, const Checkpoint
   const auto interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(checkpoints.every_seconds));
   Clock::time_point due = Clock::now() + interval;
   typename StageRunner<M, T>::AfterStepHook save;
-  if (!checkpoints.file.empty() && checkpoints.every_seconds > 0)
+  if (checkpointable && !checkpoints.file.empty() && checkpoints.every_seconds > 0)
     save = [&](const StageRecord<T>& current, std::size_t step, std::size_t planned) {
       if (Clock::now() < due) return;
       write_checkpoint(checkpoints.file, scene, out.records, i, current, step, planned, sim.motion(), out.dt, out.k_star);
