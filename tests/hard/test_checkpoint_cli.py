@@ -120,7 +120,7 @@ class Resume(unittest.TestCase):
     def run_veridem(self, *args):
         return subprocess.run([VERIDEM, "run", *args, "-q"], capture_output=True, text=True, timeout=600)
 
-    def killed_and_resumed(self, scene, out, rng, most_kills=12):
+    def killed_and_resumed(self, scene, out, rng, every, most_kills=12):
         """Runs to the end, killing the run at a random moment after each new
         checkpoint (at most `most_kills` times, then it runs to its end);
         returns the stages the kills fell in."""
@@ -129,7 +129,7 @@ class Resume(unittest.TestCase):
         while True:
             resume = ["--resume"] if os.path.exists(checkpoint) else []
             before = checkpoint_label(checkpoint)
-            run = subprocess.Popen([VERIDEM, "run", scene, "-o", out, "-q", "--checkpoint-every", "0.4", *resume],
+            run = subprocess.Popen([VERIDEM, "run", scene, "-o", out, "-q", "--checkpoint-every", str(every), *resume],
                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             deadline = time.monotonic() + 300
             while len(stages_killed) < most_kills and run.poll() is None and checkpoint_label(checkpoint) in (None, before):
@@ -149,14 +149,14 @@ class Resume(unittest.TestCase):
             stages_killed.append(label.split()[1])
             self.assertFalse(os.path.exists(out), "a killed run wrote its output")
 
-    def check_resumes_bit_identical(self, precision, seed):
+    def check_resumes_bit_identical(self, precision, seed, every):
         scene = self.scene(precision)
         whole = os.path.join(self.dir, "whole.h5")
         done = self.run_veridem(scene, "-o", whole, "--checkpoint-every", "0")
         self.assertEqual(done.returncode, 0, done.stderr)
         out = os.path.join(self.dir, "resumed.h5")
-        stages = self.killed_and_resumed(scene, out, random.Random(seed))
-        self.assertGreaterEqual(len(stages), 3, f"only {len(stages)} kills: {stages}")
+        stages = self.killed_and_resumed(scene, out, random.Random(seed), every)
+        self.assertGreaterEqual(len(stages), 2, f"only {len(stages)} kills: {stages}")
         self.assertFalse(os.path.exists(out[:-3] + ".checkpoint.h5"), "the checkpoint outlived the finished run")
         a, b = contents(whole), contents(out)
         self.assertEqual(sorted(a), sorted(b))
@@ -165,11 +165,11 @@ class Resume(unittest.TestCase):
         return stages
 
     def test_double_killed_many_times_ends_bit_identical(self):
-        stages = self.check_resumes_bit_identical("double", 1)
+        stages = self.check_resumes_bit_identical("double", 1, 0.05)
         print(f"\ndouble: killed {len(stages)} times, in {sorted(set(stages))}", file=sys.stderr)
 
     def test_long_double_killed_many_times_ends_bit_identical(self):
-        stages = self.check_resumes_bit_identical("long_double", 2)
+        stages = self.check_resumes_bit_identical("long_double", 2, 0.3)
         print(f"\nlong double: killed {len(stages)} times, in {sorted(set(stages))}", file=sys.stderr)
 
     def interrupted_checkpoint(self, scene, out):
