@@ -73,8 +73,8 @@ template <class T, class Wrong> T narrow(T a, T b, Wrong&& wrong) {
 // having been false (the pair's state turns inconsistent with its status),
 // given wrong(1): four samples find the first such interval, narrow() the
 // point.  0 if it is wrong at every sample (the status is stale: switch it
-// at once).  A pair that crosses and re-crosses between samples with
-// wrong(1) false is not seen (a grazing touch shorter than a step).
+// at once).  (The caller examines only pairs wrong at the end of the step,
+// so a touch that starts and ends within one step is not seen.)
 template <class T, class Wrong> T first_event(Wrong&& wrong) {
   constexpr int samples = 4;
   int k = 0;
