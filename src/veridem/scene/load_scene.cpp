@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -72,8 +73,12 @@ struct Reader {
       else if (ch != '_')
         break;
     }
-    if (token.empty() || std::strtod(token.c_str(), nullptr) != *value)
-      fail(where, "'" + key + "': write the number in plain decimal notation");
+    errno = 0;
+    const double parsed = token.empty() ? 0 : std::strtod(token.c_str(), nullptr);
+    // toml++ rounds 1e-400 to 0 silently; the decimal text would later not read as a double
+    if (errno == ERANGE)
+      fail(where, "'" + key + "': " + token + " is outside the range of a double (magnitudes 2.2e-308 to 1.8e308, or 0)");
+    if (token.empty() || parsed != *value) fail(where, "'" + key + "': write the number in plain decimal notation");
     return {token, *value, where};
   }
 
