@@ -147,6 +147,24 @@ TEST(EventSchemeCollide, IsSelectedByTheSchemeOption) {
   EXPECT_THROW(collide(in), std::invalid_argument);
 }
 
+// An undamped pair (a law that does not read d delta/dt): the events still
+// carry the overlap rate, so e is 1 to the bound of paper_pair's, (omega0 h)^4
+// omega0 t_c / 120 (omega0 t_c = pi undamped) times its next-order factor,
+// plus the floor (before, e was 0/0 = NaN: the rate was filled only for
+// laws that read it).
+TEST(EventSchemeCollide, MeasuresTheRestitutionOfAnUndampedPair) {
+  CollideInput in;
+  in.dt_divisor = "50";
+  in.scheme = "rk4_events";
+  in.gamma = "0";
+  const CollideResult r = collide(in);
+  const double omega0_h = pi<double>() / 50, n = 50;
+  const double floor = std::sqrt(n) * eps<double>() * 4 * double(r.r1 + r.r2) / r.max_overlap;
+  const double bound = std::pow(omega0_h, 4) * (1 + omega0_h + 2 / n) * pi<double>() / 120 + floor;
+  ASSERT_TRUE(std::isfinite(r.e));
+  EXPECT_LE(std::abs(r.e - 1), bound);
+}
+
 // A scene with [integrator] scheme = "rk4_events" runs its stages with the
 // event scheme, also in a deforming box: 40 spheres randomised, compressed
 // to 0.62 (contacts start and end every step) and relaxed; every stage ends

@@ -84,8 +84,10 @@ template <class Model, class T> class EventRk4 {
         const auto [i, j] = pair;
         const PairGeometry<T> g = moving_pair_geometry<Law>(x1_[i], x1_[j], v1_[i], v1_[j], s.particles.radius[i],
                                                             s.particles.radius[j], s.box.edges(), s.box.strain_rate);
+        // The event reports d delta/dt also for a law that does not read it (g's is 0 then).
+        const T rate = overlap_rate(g, minimum_image(x1_[i], x1_[j], s.box.edges()), v1_[i], v1_[j], s.box.strain_rate);
         set_.toggle(pair);
-        events_.push_back({T(s.time + done + tau), i, j, set_.contains(pair), g.overlap, g.overlap_rate});
+        events_.push_back({T(s.time + done + tau), i, j, set_.contains(pair), g.overlap, rate});
       }
       deepest = forces(x1_, v1_, s, p, force1_);
       accept(s, force, force1_);
