@@ -34,6 +34,8 @@ veridem_precompile(veridem_core NUMERIC)
 add_library(veridem_golden_generator STATIC
   veridem/golden/families.cpp
   veridem/golden/collisions.cpp
+  veridem/golden/collision_specs.cpp
+  veridem/golden/event_collisions.cpp
   veridem/golden/packings.cpp
   veridem/golden/lattices.cpp
   veridem/golden/energy.cpp

@@ -8,8 +8,10 @@ Run by ctest as: /usr/bin/python3 test_generator.py VERIDEM_BINARY REPOSITORY_RO
   (docs/golden-format.md), produces a candidate that `veridem check` passes: the derived double round-off
   tolerances hold for the simulator's cell-list sums (packings) and the scene runner reproduces the
   generator's runs (energy, protocol).
+- the event-accurate collision cases fail a velocity-Verlet trajectory and pass the exact one.
 """
 import hashlib
+import json
 import os
 import shutil
 import subprocess
@@ -111,6 +113,36 @@ class VeridemAgainstItsGoldenSet(unittest.TestCase):
                                capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr)
         self.assertIn(" 0 failed", r.stdout)
+
+    def test_event_accurate_cases_tell_a_first_order_trajectory_from_the_exact_one(self):
+        """The event-accurate collision cases share their inputs with the velocity-Verlet cases: veridem's
+        velocity-Verlet trajectory (the golden value of the twin case), declared event-accurate, fails
+        every one of them on its velocity, while the cases' own exact trajectory passes."""
+        golden = veridem_golden.load(os.path.join(ROOT, "golden", "v1"))
+        events = golden.with_flag("event-accurate")
+        self.assertEqual(len(events), 50)
+        first_order, exact = {}, {}
+        for case in events:
+            twin = golden[case.id[:-len("-event-accurate")]]
+            np.testing.assert_array_equal(case.inputs.particles.position, twin.inputs.particles.position)
+            self.assertEqual(case.inputs.parameters["dt"].value, twin.inputs.parameters["dt"].value)
+            first_order[case.id] = {q: twin.expected[q].value for q in ("position", "velocity")}
+            exact[case.id] = {q: case.expected[q].value for q in ("position", "velocity")}
+        with tempfile.TemporaryDirectory() as directory:
+            reports = {}
+            for name, values in (("first-order", first_order), ("exact", exact)):
+                candidate = os.path.join(directory, name + ".h5")
+                veridem_golden.write_candidate(candidate, name, "event-accurate", values)
+                r = subprocess.run([VERIDEM, "check", candidate, "--golden", os.path.join(ROOT, "golden", "v1"), "--json"],
+                                   capture_output=True, text=True)
+                reports[name] = (r.returncode, json.loads(r.stdout))
+        code, report = reports["exact"]
+        self.assertEqual(code, 0)
+        self.assertEqual((report["passed"], report["failed"]), (100, 0))
+        code, report = reports["first-order"]
+        self.assertEqual(code, 1)
+        failed_velocity = {row["case"] for row in report["rows"] if row["quantity"] == "velocity" and not row["passed"]}
+        self.assertEqual(failed_velocity, set(exact))
 
 
 if __name__ == "__main__":

@@ -13,10 +13,12 @@
 // the dt bound, so a bound that did not hold would stop the generator.
 // The Hertzian cases (hertz_spring) have the same quantities, with the
 // closed form of reference/hertz_collision.hpp as oracle (make_hertz_case).
+// The cases for event-accurate schemes are in event_collisions.cpp.
 #include "reference/hertz_collision.hpp"
 #include "reference/two_body_collision.hpp"
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
+#include "veridem/golden/collision_specs.hpp"
 #include "veridem/golden/families.hpp"
 #include "veridem/golden/scene_text.hpp"
 #include "veridem/golden/widen.hpp"
@@ -29,185 +31,7 @@
 namespace veridem::golden {
 namespace {
 
-struct Spec {
-  std::string r1, r2;       // [m]
-  std::string gamma, gamma_b;  // [kg/s]
-  std::string end;          // "overlap" or "force"
-  int divisor;              // dt = t_c / divisor
-  bool oblique;             // line of centres along (1, 2, 2)/3 instead of x
-};
-
-const std::string k_text = "1e8", density_text = "2000", v0_text = "1";
-
-std::string millimetres(const std::string& r) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", std::stod(r) * 1000);
-  return text;
-}
-
-std::string id_of(const Spec& s) {
-  return "collision-" + millimetres(s.r1) + "+" + millimetres(s.r2) + "mm-gamma" + s.gamma + "-gammab" + s.gamma_b + "-" +
-         s.end + "-dt" + std::to_string(s.divisor) + (s.oblique ? "-oblique" : "");
-}
-
-// The damping of a pair that has the damping ratio zeta = eta/omega0, to
-// three significant digits (a short decimal that every code reads exactly).
-std::string damping_for_ratio(const std::string& r1, const std::string& r2, double zeta) {
-  const double rho = std::stod(density_text), k = std::stod(k_text);
-  const double m1 = sphere_volume(std::stod(r1)) * rho, m2 = sphere_volume(std::stod(r2)) * rho;
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", 2 * zeta * std::sqrt(k * reduced_mass(m1, m2)));
-  return text;
-}
-
-std::vector<Spec> specs() {
-  std::vector<Spec> all;
-  const std::vector<std::pair<std::string, std::string>> pairs{{"0.5e-3", "0.5e-3"}, {"0.5e-3", "1.5e-3"}, {"1e-3", "1e-3"}};
-  for (int divisor : {50, 200})
-    for (const auto& [r1, r2] : pairs) {
-      const std::string strong = damping_for_ratio(r1, r2, 0.85), over = damping_for_ratio(r1, r2, 1.5);
-      all.push_back({r1, r2, "0", "0", "overlap", divisor, false});
-      for (const std::string end : {"overlap", "force"}) {
-        all.push_back({r1, r2, "1", "0", end, divisor, false});
-        all.push_back({r1, r2, "1", "0.1", end, divisor, false});
-        all.push_back({r1, r2, strong, "0", end, divisor, false});
-      }
-      all.push_back({r1, r2, over, "0", "force", divisor, false});
-    }
-  all.push_back({"0.5e-3", "0.5e-3", "1", "0.1", "overlap", 50, true});
-  all.push_back({"0.5e-3", "1.5e-3", "1", "0.1", "force", 50, true});
-  return all;
-}
-
-// The starting state: the spheres a surface gap of 3/10 of the undamped
-// contact time (the half period of a linear spring) plus a third of a step of
-// approach apart, so that contact starts
-// inside a step whatever dt divides (an onset on a step would make the step
-// of first contact a matter of round-off); centred in a periodic cube of
-// edge 4 (r1 + r2), zero total momentum.
-System<double> initial_state(const Spec& s, double undamped_t_c, double dt) {
-  const double r1 = std::stod(s.r1), r2 = std::stod(s.r2), rho = std::stod(density_text), v0 = std::stod(v0_text);
-  System<double> sys;
-  const double edge = 4 * (r1 + r2), middle = edge / 2;
-  sys.box.reference_edges = Vec3<double>(edge, edge, edge);
-  const Vec3<double> n = s.oblique ? Vec3<double>(1.0 / 3, 2.0 / 3, 2.0 / 3) : Vec3<double>(1, 0, 0);
-  const double distance = r1 + r2 + v0 * (undamped_t_c * 3 / 10 + dt / 3);
-  const double m1 = sphere_volume(r1) * rho, m2 = sphere_volume(r2) * rho;
-  const Vec3<double> centre(middle, middle, middle);
-  sys.particles.position = {centre - (distance / 2) * n, centre + (distance / 2) * n};
-  sys.particles.velocity = {(v0 * m2 / (m1 + m2)) * n, (-v0 * m1 / (m1 + m2)) * n};
-  sys.particles.radius = {r1, r2};
-  sys.particles.mass = {m1, m2};
-  return sys;
-}
-
-// The state after every step: x1, x2, v1, v2 (3 components each).
-template <class T> using Trajectory = std::vector<std::array<Vec3<T>, 4>>;
-
-template <class T> std::array<Vec3<T>, 4> row(const System<T>& s) {
-  return {s.particles.position[0], s.particles.position[1], s.particles.velocity[0], s.particles.velocity[1]};
-}
-
-// Runs `steps` steps, or (steps = 0) until the spheres have separated after
-// their contact, plus two steps.
-template <class M, class T>
-Trajectory<T> simulate(const System<T>& start, const typename M::template Params<T>& params, const T& dt, std::size_t steps) {
-  Simulation<M, T> sim(start, params, dt);
-  Trajectory<T> t{row(sim.system())};
-  auto overlap = [&]() {
-    const auto& p = sim.system().particles;
-    return p.radius[0] + p.radius[1] - minimum_image(p.position[0], p.position[1], sim.system().box.edges()).norm();
-  };
-  bool touched = false;
-  std::size_t extra = 0;
-  for (std::size_t step = 1; steps ? step <= steps : extra < 2; ++step) {
-    if (step > 1000000) throw std::runtime_error("golden collisions: the spheres did not separate");
-    sim.step();
-    t.push_back(row(sim.system()));
-    if (overlap() > 0) touched = true;
-    else if (touched) ++extra;
-  }
-  return t;
-}
-
-struct Measured {
-  double e, t_c, max_overlap;
-};
-
-// e, t_c and max_overlap from a trajectory, by the rule of
-// docs/golden-format.md (crossings interpolated linearly).
-Measured measure(const Trajectory<double>& t, const System<double>& s, double dt, double k, double gamma, bool force_end) {
-  const double contact = s.particles.radius[0] + s.particles.radius[1];
-  struct Sample {
-    double time, overlap, rate, force;
-  };
-  std::vector<Sample> samples;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const Vec3<double> l = minimum_image(t[i][0], t[i][1], s.box.edges());
-    const double rate = (t[i][2] - t[i][3]).dot(l / l.norm());
-    const double overlap = contact - l.norm();
-    samples.push_back({double(i) * dt, overlap, rate, k * overlap + gamma * rate});
-  }
-  auto crossing = [](const Sample& a, const Sample& b, double Sample::*of) {
-    const double w = (a.*of) / ((a.*of) - (b.*of));
-    return std::pair{a.time + w * (b.time - a.time), a.rate + w * (b.rate - a.rate)};
-  };
-  Measured m{0, 0, 0};
-  std::size_t i = 1;
-  while (i < samples.size() && !(samples[i - 1].overlap <= 0 && samples[i].overlap > 0)) ++i;
-  const auto [t_start, u_start] = crossing(samples[i - 1], samples[i], &Sample::overlap);
-  for (; i < samples.size(); ++i) {
-    m.max_overlap = std::max(m.max_overlap, samples[i].overlap);
-    if (force_end ? samples[i].force <= 0 : samples[i].overlap <= 0) break;
-  }
-  if (i == samples.size()) throw std::runtime_error("golden collisions: the contact did not end in the trajectory");
-  const auto [t_end, u_end] = crossing(samples[i - 1], samples[i], force_end ? &Sample::force : &Sample::overlap);
-  m.t_c = t_end - t_start;
-  m.e = -u_end / u_start;
-  return m;
-}
-
-// The centres' distance and the velocities along the line of centres of the
-// stored double inputs, in 50 digits.
-struct LineOfCentres {
-  reference::Real distance, u1, u2;
-};
-
-LineOfCentres line_of_centres(const System<double>& s) {
-  using R = reference::Real;
-  using std::sqrt;
-  const auto& p = s.particles;
-  R d2 = 0, u1 = 0, u2 = 0;
-  for (int c = 0; c < 3; ++c) d2 += (R(p.position[1][c]) - R(p.position[0][c])) * (R(p.position[1][c]) - R(p.position[0][c]));
-  const R distance = sqrt(d2);
-  for (int c = 0; c < 3; ++c) {
-    const R n = (R(p.position[1][c]) - R(p.position[0][c])) / distance;
-    u1 += R(p.velocity[0][c]) * n;
-    u2 += R(p.velocity[1][c]) * n;
-  }
-  return {distance, u1, u2};
-}
-
-// The exact solution for exactly the stored double inputs (masses, rates,
-// positions as the candidate reads them).
-reference::CollisionResult exact(const System<double>& s, double k, double gamma, double gamma_b, bool force_end) {
-  const auto& p = s.particles;
-  const auto [distance, u1, u2] = line_of_centres(s);
-  reference::CollisionSetup x;
-  x.r1 = p.radius[0], x.r2 = p.radius[1], x.m1 = p.mass[0], x.m2 = p.mass[1];
-  x.k = k, x.gamma = gamma, x.gamma_b = gamma_b;
-  x.gap = distance - x.r1 - x.r2, x.v1 = u1, x.v2 = u2;
-  x.end = force_end ? reference::ContactEnd::force : reference::ContactEnd::overlap;
-  return reference::collide(x);
-}
-
-template <class T> std::vector<bin50> flatten_rows(const Trajectory<T>& t, int first) {
-  std::vector<bin50> v;
-  for (const auto& r : t)
-    for (int p = first; p < first + 2; ++p)
-      for (int c = 0; c < 3; ++c) v.push_back(bin50(r[p][c]));
-  return v;
-}
+using namespace collision;
 
 // position and velocity at every step, veridem's double run, with the
 // round-off tolerance measured against the same scheme in float128.
@@ -229,16 +53,10 @@ void add_trajectory(Case& c, const Trajectory<double>& path, const Trajectory<fl
 }
 
 template <class M> Case make_case(const Spec& spec) {
-  const bool force_end = spec.end == "force";
-  const double k = std::stod(k_text), gamma = std::stod(spec.gamma), gamma_b = std::stod(spec.gamma_b);
-  const double rho = std::stod(density_text);
-  const double m1 = sphere_volume(std::stod(spec.r1)) * rho, m2 = sphere_volume(std::stod(spec.r2)) * rho;
-  const double m_red = reduced_mass(m1, m2), m_light = std::min(m1, m2);
-  const double half_period = pi<double>() / std::sqrt(k / m_red);
-  double t_c = contact_duration(m_red, k, gamma);
-  if (std::isnan(t_c)) t_c = half_period;  // over-damped: no oscillation; the undamped half period sets dt
-  const double dt = t_c / spec.divisor;
-  const System<double> start = initial_state(spec, half_period, dt);
+  const LinearCase l = linear_case(spec);
+  const bool force_end = l.force_end;
+  const double k = l.k, gamma = l.gamma, gamma_b = l.gamma_b, m_red = l.m_red, m_light = l.m_light, dt = l.dt;
+  const System<double>& start = l.start;
 
   const auto params = make_params<M>(k, gamma, gamma_b);
   const Trajectory<double> path = simulate<M>(start, params, dt, 0);
@@ -249,28 +67,7 @@ template <class M> Case make_case(const Spec& spec) {
 
   Case c;
   c.id = id_of(spec);
-  c.kind = "collision";
-  c.comment = "head-on collision of spheres of radius " + millimetres(spec.r1) + " and " + millimetres(spec.r2) +
-              " mm at 1 m/s, gamma = " + spec.gamma + ", gamma_b = " + spec.gamma_b + " kg/s, contact end " + spec.end +
-              ", dt = t_c/" + std::to_string(spec.divisor) + (spec.oblique ? ", line of centres (1, 2, 2)/3" : "");
-  c.flags = {"collision", spec.r1 == spec.r2 ? "equal-masses" : "unequal-masses", spec.end + "-end",
-             spec.divisor == 50 ? "coarse-dt" : "fine-dt", "trajectory"};
-  if (spec.oblique) c.flags.push_back("oblique");
-  if (gamma == 0 && gamma_b == 0) c.flags.push_back("undamped");
-  if (gamma > 0) c.flags.push_back("dashpot");
-  if (gamma_b > 0) c.flags.push_back("background");
-  const double zeta = gamma / (2 * m_red) / std::sqrt(k / m_red);
-  if (zeta > 1) c.flags.push_back("overdamped");
-  else if (zeta > 0.5) c.flags.push_back("strong-damping");
-  c.state = start;
-  c.parameters = {{"k", k, k_text, "kg/s^2"},      {"gamma", gamma, spec.gamma, "kg/s"},
-                  {"gamma_b", gamma_b, spec.gamma_b, "kg/s"}, {"density", rho, density_text, "kg/m^3"},
-                  {"approach_speed", std::stod(v0_text), v0_text, "m/s"}, {"dt", dt, to_decimal(dt), "s"},
-                  {"steps", double(path.size() - 1), std::to_string(path.size() - 1), "1"}};
-  c.text_parameters = {{"contact_end", spec.end}};
-  c.scene = "# golden case " + c.id + ": " + c.comment + "\nprecision = \"double\"\n\n" + toml_particles(start, density_text) + "\n" +
-            toml_model(k_text, spec.gamma, spec.gamma_b, spec.end, dt) + "\n[[stages]]\ntype = \"run\"\nduration = " +
-            to_decimal((double(path.size() - 1) - 0.5) * dt) + "\n\n[output]\nsample_every = 1\n";
+  describe_linear_case(c, spec, l, path.size() - 1, "", "trajectory", {}, "");
 
   // The a-priori bound (docs/verification.md): dashpot jumps, background lag,
   // Verlet phase error, round-off floor.
@@ -460,24 +257,19 @@ std::vector<std::string> collision_ids() {
   std::vector<std::string> ids;
   for (const Spec& s : specs()) ids.push_back(id_of(s));
   for (const HertzSpec& s : hertz_specs()) ids.push_back(id_of(s));
+  for (const std::string& id : event_collision_ids()) ids.push_back(id);
   return ids;
 }
 
 std::vector<Case> collision_cases(const Selection& selection) {
   std::vector<Case> cases;
-  for (const Spec& s : specs()) {
-    if (!selection.wants(id_of(s))) continue;
-    std::vector<std::string> effects{"linear_spring"};
-    if (s.gamma != "0") effects.push_back("normal_dashpot");
-    if (s.gamma_b != "0") effects.push_back("background_dissipation");
-    const ModelChoice choice = select_model(effects, s.end);
-    if (!choice.error.empty()) throw std::logic_error("golden collisions: " + choice.error);
-    cases.push_back(with_model(choice.index, [&]<class M>() { return make_case<M>(s); }));
-  }
+  for (const Spec& s : specs())
+    if (selection.wants(id_of(s))) cases.push_back(with_model(linear_model(s).index, [&]<class M>() { return make_case<M>(s); }));
   const ModelChoice hertz = select_model({"hertz_spring"}, "overlap");
   if (!hertz.error.empty()) throw std::logic_error("golden collisions: " + hertz.error);
   for (const HertzSpec& s : hertz_specs())
     if (selection.wants(id_of(s))) cases.push_back(with_model(hertz.index, [&]<class M>() { return make_hertz_case<M>(s); }));
+  for (Case& c : event_collision_cases(selection)) cases.push_back(std::move(c));
   return cases;
 }
 

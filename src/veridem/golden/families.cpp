@@ -8,7 +8,9 @@ const std::vector<Family>& families() {
        "veridem golden cases: head-on collisions of two spheres (linear spring, dashpot, background damping, both "
        "contact ends, two time steps; and undamped ones with the Hertzian spring, flag hertz). Each case gives the exact restitution e, contact time t_c and largest overlap "
        "of its inputs with a tolerance derived from dt (any consistent integrator passes), and veridem's velocity-"
-       "Verlet trajectory at every step with a round-off tolerance (for codes with the same scheme). Inputs: "
+       "Verlet trajectory at every step with a round-off tolerance (for codes with the same scheme). The cases "
+       "named *-event-accurate repeat the linear ones for schemes accurate across contact start and end: e, t_c, "
+       "max_overlap and the trajectory from the exact solution, with a fourth-order bound. Inputs: "
        "input/particles/all, input/parameters, input/scene. Format: docs/golden-format.md.",
        false, collision_ids, collision_cases},
       {"packings",

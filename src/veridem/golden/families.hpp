@@ -28,6 +28,9 @@ const std::vector<Family>& families();
 
 std::vector<std::string> collision_ids();
 std::vector<Case> collision_cases(const Selection& selection);
+// The collisions family's cases for event-accurate schemes (event_collisions.cpp).
+std::vector<std::string> event_collision_ids();
+std::vector<Case> event_collision_cases(const Selection& selection);
 std::vector<std::string> packing_ids();
 std::vector<Case> packing_cases(const Selection& selection);
 std::vector<std::string> lattice_ids();

@@ -47,6 +47,8 @@ inline const Glossary& flag_meanings() {
       {"coarse-dt", "dt = t_c / 50, the paper's time step"},
       {"fine-dt", "dt = t_c / 200"},
       {"trajectory", "positions and velocities at every step, for codes with the same integrator"},
+      {"exact-trajectory", "positions and velocities at every step from the exact solution, for any scheme accurate enough"},
+      {"event-accurate", "judged against the exact solution with a fourth-order bound: for schemes that locate contact start and end inside the step (scheme event-accurate)"},
       {"static", "a fixed configuration: contact detection and the contact sums, no dynamics"},
       {"periodic-boundary", "contacts across the periodic boundary (minimum image)"},
       {"polydisperse-w3", "radii uniform with w = r_max/r_min = 3, the paper's polydispersity"},
