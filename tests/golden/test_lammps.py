@@ -215,7 +215,9 @@ class AgainstTheGoldenSet(Folder):
         report = self.candidate("lammps", *[a for f in families for a in ("--family", f)])
         self.assertEqual(report["unknown"], [])
         compared = {row["case"] for row in report["rows"]}
-        runnable = {c.id for c in golden if c.family in families}
+        # every case with a quantity for LAMMPS's scheme or for any (not the event-accurate collisions)
+        runnable = {c.id for c in golden if c.family in families
+                    and any(q.scheme in ("any", "velocity-verlet-halfstep") for q in c.expected.values())}
         self.assertEqual(compared, runnable)
         # documented in docs/lammps.md: a deforming box (fix deform after the force, no affine dashpot term)
         documented = {c.id for c in golden if c.family == "energy" and deforming(c.inputs.scene)}

@@ -659,9 +659,9 @@ class RealGoldenFiles(unittest.TestCase):
     def tearDownClass(cls):
         cls.temporary.cleanup()
 
-    def check_values(self, values):
+    def check_values(self, values, scheme=VV):
         path = Path(self.temporary.name) / "self.h5"
-        vg.write_candidate(path, "golden values", VV, values)
+        vg.write_candidate(path, "golden values", scheme, values)
         return vg.check(path, self.golden)
 
     def test_every_case_has_inputs_and_expected_quantities(self):
@@ -673,10 +673,15 @@ class RealGoldenFiles(unittest.TestCase):
                 self.assertEqual(np.shape(expected.exact()), expected.value.shape)
 
     def test_golden_values_pass_everything(self):
-        report = self.check_values(golden_values(self.golden))
-        self.assertEqual(report.failures(), [])
-        self.assertEqual((report.failed, report.skipped_count), (0, 0))
-        self.assertEqual(report.passed, sum(len(case.expected) for case in self.golden))
+        """Declared with each scheme the set knows, the golden values pass every quantity of that scheme
+        and of "any", and skip exactly the others."""
+        schemes = [q.scheme for case in self.golden for q in case.expected.values()]
+        self.assertEqual(set(schemes), {"any", VV, "event-accurate"})
+        for scheme in (VV, "event-accurate"):
+            report = self.check_values(golden_values(self.golden), scheme)
+            self.assertEqual(report.failures(), [])
+            judged = sum(1 for s in schemes if s in ("any", scheme))
+            self.assertEqual((report.failed, report.passed, report.skipped_count), (0, judged, len(schemes) - judged))
 
     def test_a_value_off_by_ten_tolerances_fails_naming_it(self):
         case, expected, index = self.perturbable()
