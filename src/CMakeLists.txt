@@ -13,8 +13,10 @@ add_library(veridem_core STATIC
   veridem/scene/load_scene.cpp
   veridem/scene/nearest_name.cpp
   veridem/io/h5_file.cpp
+  veridem/io/contained_read.cpp
   veridem/protocol/progress.cpp
   veridem/protocol/run_scene.cpp
+  veridem/protocol/run_inputs.cpp
   veridem/app/collide.cpp
   veridem/app/measure.cpp
   veridem/export/lammps_deck.cpp

@@ -1,9 +1,13 @@
 // veridem run SCENE.toml [-o OUT.h5]
 #include "veridem/cli/commands.hpp"
+#include "veridem/io/contained_read.hpp"
+#include "veridem/protocol/run_inputs.hpp"
 #include "veridem/protocol/run_scene.hpp"
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <unistd.h>
 
@@ -15,7 +19,32 @@ struct RunArgs {
   bool quiet = false;
   double checkpoint_every = 300;
   bool resume = false;
+  unsigned read_time_limit = 300;
 };
+
+// Reads the [start] file and, resuming, the checkpoint in a child process
+// first (io/contained_read.hpp): 0, or the exit status of a refused file
+// after its message.
+int read_inputs_contained(const Scene& scene, const std::string& checkpoint, const RunArgs& args) {
+  auto refused = [](const std::function<void()>& read) {
+    return [read]() {
+      try {
+        read();
+        return 0;
+      } catch (const std::exception& e) {  // a missing, malformed or mismatched file
+        std::fprintf(stderr, "veridem: error: %s\n", e.what());
+        return 2;
+      }
+    };
+  };
+  const std::string hint = "--read-time-limit sets the limit";
+  if (scene.start)
+    if (const int status = run_contained(start_file(scene), args.read_time_limit, hint, refused([&] { read_start(scene); })))
+      return status;
+  if (args.resume)
+    return run_contained(checkpoint, args.read_time_limit, hint, refused([&] { read_checkpoint_of(scene, checkpoint); }));
+  return 0;
+}
 
 void print_summary(const Scene& scene, const RunSummary& s, const std::string& output) {
   std::printf("scene %s: %s precision, dt = %.6g s, k* = k/(2<r>) = %.6g Pa\n", scene.path.c_str(),
@@ -62,6 +91,10 @@ Command add_run_command(CLI::App& app) {
                   "Wall-clock seconds between checkpoints OUT.checkpoint.h5 (0: none; default 300); removed when the run ends")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--resume", args->resume, "Continue from OUT.checkpoint.h5 of an interrupted run of the same scene");
+  run->add_option("--read-time-limit", args->read_time_limit,
+                  "Longest time to read the [start] file and the checkpoint [s]; beyond it the file is reported as damaged")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   return [args]() {
     const std::optional<Scene> loaded = load_scene_or_report(args->scene_path);
     if (!loaded) return 2;
@@ -81,6 +114,7 @@ Command add_run_command(CLI::App& app) {
                            "to start over\n", checkpoint.c_str());
       return 2;
     }
+    if (const int status = read_inputs_contained(scene, checkpoint, *args)) return status;
     const RunSummary summary = run_scene(scene, RunOptions{output, !args->quiet, args->checkpoint_every, args->resume});
     print_summary(scene, summary, output);
     return 0;
