@@ -6,6 +6,6 @@ target_compile_options(veridem_flags INTERFACE
   # Off, -O2 and -O3 -march=native give bit-identical results for every precision.
   -ffp-contract=off)
 if(VERIDEM_SANITIZE)
-  target_compile_options(veridem_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(veridem_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(veridem_flags INTERFACE -fsanitize=address,undefined)
 endif()

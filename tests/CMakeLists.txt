@@ -28,3 +28,11 @@ set_tests_properties(layers PROPERTIES LABELS default)
 # cleanly by the normal build.
 add_test(NAME fuzz_regressions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/fuzz/test_regressions.py $<TARGET_FILE:veridem>)
 set_tests_properties(fuzz_regressions PROPERTIES LABELS default)
+if(VERIDEM_SANITIZE)
+  # Its inputs make HDF5 itself copy past its heap, crash or ask for 5e18 bytes
+  # (docs/hard-cases.md, "Fuzzing").  Under ASan those stay what they are in
+  # the normal build (a failed allocation, a SIGSEGV the child process
+  # reports), not ASan reports of HDF5's bugs (tests/fuzz/asan.supp).
+  set_tests_properties(fuzz_regressions PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:handle_segv=0:suppressions=${PROJECT_SOURCE_DIR}/tests/fuzz/asan.supp")
+endif()

@@ -54,7 +54,10 @@ for name in inputs:
             continue
         before = {k: open(k, "rb").read() for k in kept}
         p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=120)
-        first = p.stderr.splitlines()[0] if p.stderr else ""
+        # veridem's first line (under scripts/run-sanitized-tests the sanitizer runtime may print
+        # "==PID==WARNING: ..." lines of its own first)
+        lines = [line for line in p.stderr.splitlines() if not line.startswith("==")]
+        first = lines[0] if lines else ""
         left = sorted(set(os.listdir(out)) - {os.path.basename(k) for k in kept})
         if p.returncode != 2:
             failures.append(f"{name}: exit status {p.returncode}, expected 2 (a refused input)\n{p.stderr[:2000]}")
