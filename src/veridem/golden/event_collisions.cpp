@@ -113,8 +113,8 @@ template <class M> EventRun run_events(const System<double>& start, const typena
 // The exact state at t = n dt for every row of the trajectory: along the
 // line of centres from the two-body solution, plus the (round-off sized)
 // velocity components across it, which only the background damping slows.
-Trajectory<bin50> exact_trajectory(const System<double>& start, const reference::CollisionSetup& setup, double dt, std::size_t rows) {
-  const reference::TwoBodyCollision solution(setup);
+Trajectory<bin50> exact_trajectory(const System<double>& start, const reference::CollisionSetup& setup,
+                                   const reference::TwoBodyCollision& solution, double dt, std::size_t rows) {
   const auto& p = start.particles;
   std::array<R, 3> n{}, x0{}, v_across0[2];
   const R distance = line_of_centres(start).distance;
@@ -230,7 +230,9 @@ template <class M> Case make_event_case(const Spec& spec) {
   const Trajectory<float128> wide = simulate<M>(widen<float128>(start), make_params<M>(float128(k), float128(gamma), float128(gamma_b)),
                                                 float128(dt), run.path.size() - 1, Scheme::rk4_events);
   const reference::CollisionSetup setup = exact_setup(start, k, gamma, gamma_b, l.force_end);
-  const reference::CollisionResult x = reference::collide(setup);
+  // Solved once, for the scalars and the trajectory (the dissipated works are not used).
+  const reference::TwoBodyCollision solution(setup);
+  const reference::CollisionResult x = solution.result(reference::TwoBodyCollision::Work::skip);
   const double run_time = double(run.path.size() - 1) * dt;
   const Bounds bounds = event_bounds(start, setup, x, dt, run_time, l.force_end);
 
@@ -273,7 +275,7 @@ template <class M> Case make_event_case(const Spec& spec) {
                              std::to_string(q.error) + " (bound " + std::to_string(q.bound) + ")");
     c.expected.push_back(exact_quantity(q.name, q.value, q.bound, q.units, q.convention));
   }
-  add_exact_trajectory(c, exact_trajectory(start, setup, dt, run.path.size()), run.path, wide, bounds);
+  add_exact_trajectory(c, exact_trajectory(start, setup, solution, dt, run.path.size()), run.path, wide, bounds);
   return c;
 }
 
