@@ -181,10 +181,11 @@ sample_every = 100
         self.assertEqual(self.export(self.SCENE).returncode, 0)
         shutil.copytree(self.folder / "deck", self.folder / "parallel")
         lmp = [LMP, "-in", "in.lammps", "-log", "log.lammps", "-screen", "none"]
-        subprocess.run(lmp, cwd=self.folder / "deck", check=True)
-        subprocess.run(mpirun_prefix(2) + lmp, cwd=self.folder / "parallel", check=True)
-        self.assertIn("on 2 procs", (self.folder / "parallel" / "log.lammps").read_text())
         lc = load_candidate_module()
+        for command, deck in ((lmp, "deck"), (mpirun_prefix(2) + lmp, "parallel")):
+            with tempfile.TemporaryDirectory(prefix="ompi-") as session:
+                subprocess.run(command, cwd=self.folder / deck, check=True, env=lc.own_mpi_session(session))
+        self.assertIn("on 2 procs", (self.folder / "parallel" / "log.lammps").read_text())
         info = json.loads((self.folder / "deck" / "export.json").read_text())
         serial, parallel = (lc.read_thermo(self.folder / d / "log.lammps") for d in ("deck", "parallel"))
         self.assertEqual(len(serial), 3)
