@@ -51,9 +51,28 @@ add_library(veridem_golden_generator STATIC
 target_link_libraries(veridem_golden_generator PUBLIC veridem_core veridem_reference OpenSSL::Crypto)
 veridem_precompile(veridem_golden_generator NUMERIC)
 
+# veridem reproduce carries its scenes (scenes/reproduce/<scale>/*.toml) compiled in,
+# and finds its plotting script next to itself.
+set(reproduction_scene_dir ${PROJECT_SOURCE_DIR}/scenes/reproduce)
+file(GLOB_RECURSE reproduction_scene_files CONFIGURE_DEPENDS ${reproduction_scene_dir}/*.toml)
+set(reproduction_scenes_cpp ${CMAKE_CURRENT_BINARY_DIR}/reproduction_scenes.cpp)
+add_custom_command(OUTPUT ${reproduction_scenes_cpp}
+  COMMAND ${CMAKE_COMMAND} -DSCENES=${reproduction_scene_dir} -DOUTPUT=${reproduction_scenes_cpp}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_reproduction_scenes.cmake
+  DEPENDS ${reproduction_scene_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_reproduction_scenes.cmake
+  COMMENT "Embedding scenes/reproduce")
+set(plot_reproduction ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/plot-reproduction)
+add_custom_command(OUTPUT ${plot_reproduction}
+  COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/scripts/plot-reproduction ${plot_reproduction}
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot-reproduction)
+add_custom_target(plot_reproduction_script DEPENDS ${plot_reproduction})
+
 add_executable(veridem veridem/cli/main.cpp veridem/cli/run_command.cpp veridem/cli/collide_command.cpp
                        veridem/cli/moduli_command.cpp
-                       veridem/cli/golden_command.cpp)
+                       veridem/cli/golden_command.cpp
+                       veridem/cli/reproduce_command.cpp veridem/cli/reproduction_folder.cpp
+                       veridem/cli/child_jobs.cpp ${reproduction_scenes_cpp})
+add_dependencies(veridem plot_reproduction_script)
 target_link_libraries(veridem PRIVATE veridem_core veridem_reference veridem_golden_generator CLI11::CLI11)
 target_sources(veridem PRIVATE veridem/cli/check_command.cpp)  # veridem check: golden/cpp's checker
 target_sources(veridem PRIVATE veridem/cli/export_command.cpp)  # veridem export lammps

@@ -6,3 +6,7 @@ set_tests_properties(cli PROPERTIES LABELS default)
 # Every time-series column, the dt path and collide's JSON against independent recomputations.
 add_test(NAME reported_quantities COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reported_quantities.py $<TARGET_FILE:veridem>)
 set_tests_properties(reported_quantities PROPERTIES LABELS default)
+
+# veridem reproduce --scale reduced: three samples, the claims, --resume after an interruption.
+add_test(NAME reproduce_reduced COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce.py $<TARGET_FILE:veridem>)
+set_tests_properties(reproduce_reduced PROPERTIES LABELS default TIMEOUT 900)

@@ -49,5 +49,6 @@ Command add_moduli_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 Command add_golden_command(CLI::App& app, int argc, char** argv);
 Command add_export_command(CLI::App& app);
+Command add_reproduce_command(CLI::App& app);
 
 }  // namespace veridem::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const veridem::cli::Command check = veridem::cli::add_check_command(app);
   const veridem::cli::Command golden = veridem::cli::add_golden_command(app, argc, argv);
   const veridem::cli::Command export_ = veridem::cli::add_export_command(app);
+  const veridem::cli::Command reproduce = veridem::cli::add_reproduce_command(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (app.got_subcommand("run")) return run();
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("check")) return check();
     if (app.got_subcommand("golden")) return golden();
     if (app.got_subcommand("export")) return export_();
+    if (app.got_subcommand("reproduce")) return reproduce();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "veridem: error: %s\n", e.what());
     return 1;

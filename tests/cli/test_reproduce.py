@@ -1,0 +1,158 @@
+"""veridem reproduce --scale reduced (docs/reproduction.md): the paper's protocol end to end.
+
+Run by ctest as: /usr/bin/python3 test_reproduce.py VERIDEM_BINARY
+
+* three samples of the reduced protocol complete, each with its own seed, and
+  the paper's qualitative claims that the reduced scale can show hold, with
+  the sample-to-sample spread as tolerance (scripts/plot-reproduction decides
+  each claim; the criteria are in docs/reproduction.md);
+* an interrupted reproduction resumed with --resume ends with the same files,
+  dataset for dataset, as an uninterrupted one;
+* an occupied folder is refused and left as it was, and so is --resume with
+  other options than the reproduction was begun with.
+"""
+import hashlib
+import json
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+VERIDEM = sys.argv[1]
+VOLUME_FRACTIONS = ("0.706", "0.751", "0.800", "0.812")
+
+# The claims of the paper that 500 spheres sheared to eps_dev = 0.15 show
+# (docs/reproduction.md, "Reduced scale"); the others (F_dev's order, P
+# constant near jamming, A1 and A2 growing beyond their spread, A2/A1) need
+# the full scale.
+HOLD_AT_REDUCED_SCALE = ("stress_dev_rises_and_saturates", "stress_dev_order", "fabric_v_constant", "B_constant",
+                         "B_increases_with_F_v", "B_below_affine", "A1_collapses", "A2_collapses")
+
+
+def reproduce(folder, *options):
+    return subprocess.run([VERIDEM, "reproduce", "--scale", "reduced", "-o", str(folder), *options],
+                          capture_output=True, text=True)
+
+
+def datasets(path):
+    """Every dataset and attribute of an HDF5 file, by name."""
+    found = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            for key, value in obj.attrs.items():
+                found[f"{name}@{key}"] = np.asarray(value)
+            if isinstance(obj, h5py.Dataset):
+                found[name] = np.asarray(obj[()])
+        f.visititems(visit)
+        for key, value in f.attrs.items():
+            found[f"@{key}"] = np.asarray(value)
+    return found
+
+
+def same(a, b):
+    return np.array_equal(a, b, equal_nan=a.dtype.kind in "fc" and b.dtype.kind in "fc")
+
+
+def digest(folder):
+    return {p.relative_to(folder): hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+class Reproduce(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.root = Path(tempfile.mkdtemp(prefix="test_reproduce_"))
+        cls.folder = cls.root / "three"
+        cls.outcome = reproduce(cls.folder, "--samples", "3")
+        claims = cls.folder / "figures" / "claims.json"
+        cls.report = json.loads(claims.read_text()) if claims.exists() else None
+
+    def test_three_samples_complete_with_every_output(self):
+        self.assertEqual(self.outcome.returncode, 0, self.outcome.stdout + self.outcome.stderr)
+        for k in (1, 2, 3):
+            for name in ("prepare",) + tuple(f"shear-{v}" for v in VOLUME_FRACTIONS):
+                self.assertTrue((self.folder / f"sample-{k}" / f"{name}.h5").exists(), f"sample-{k}/{name}.h5")
+        for figure in ("fig1-stress", "fig2-fabric", "fig3-bulk-modulus", "fig4-A1", "fig5-A2", "fig6-shear-modulus",
+                       "force-network"):
+            self.assertGreater((self.folder / "figures" / f"{figure}.png").stat().st_size, 10_000, figure)
+        rows = (self.folder / "timings.csv").read_text().splitlines()
+        self.assertEqual(len(rows), 1 + 3 * 5, rows)
+        self.assertTrue(all(",done," in row for row in rows[1:]), rows)
+
+    def test_each_sample_has_its_own_seed_and_realisation(self):
+        seeds, positions = [], []
+        for k in (1, 2, 3):
+            with h5py.File(self.folder / f"sample-{k}" / "prepare.h5", "r") as f:
+                seeds.append(int(f.attrs["seed"]))
+                positions.append(f["stages/9_compress/state/position"][()])
+        self.assertEqual(seeds, [seeds[0], seeds[0] + 1, seeds[0] + 2])
+        self.assertFalse(np.allclose(positions[0], positions[1]))
+
+    def test_the_claims_the_reduced_scale_shows_hold(self):
+        self.assertIsNotNone(self.report, self.outcome.stderr)
+        self.assertEqual(self.report["samples"], 3)
+        by_id = {c["id"]: c for c in self.report["claims"]}
+        for key in HOLD_AT_REDUCED_SCALE:
+            with self.subTest(claim=key):
+                self.assertTrue(by_id[key]["holds"], json.dumps(by_id[key], indent=1))
+        self.assertTrue(self.report["every_probe_relaxed"])
+
+    def test_the_extended_xyz_has_every_sphere_and_the_box(self):
+        lines = (self.folder / "visual" / "shear-0.751.xyz").read_text().splitlines()
+        with h5py.File(self.folder / "sample-1" / "shear-0.751.h5", "r") as f:
+            n = f["stages/2_shear/state/radius"].shape[0]
+        self.assertEqual(int(lines[0]), n)
+        self.assertEqual(len(lines), n + 2)
+        self.assertIn('Lattice="', lines[1])
+        self.assertIn("Properties=species:S:1:pos:R:3:radius:R:1:velo:R:3", lines[1])
+
+    def test_an_occupied_folder_is_refused_and_kept(self):
+        before = digest(self.folder)
+        run = reproduce(self.folder, "--samples", "3")
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("is not an empty folder", run.stderr)
+        self.assertEqual(digest(self.folder), before)
+
+    def test_resume_with_other_options_is_refused_and_kept(self):
+        before = digest(self.folder)
+        run = reproduce(self.folder, "--samples", "2", "--resume")
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("--samples 3", run.stderr)
+        self.assertEqual(digest(self.folder), before)
+
+    def test_interrupted_and_resumed_equals_uninterrupted(self):
+        folder = self.root / "interrupted"
+        process = subprocess.Popen([VERIDEM, "reproduce", "--scale", "reduced", "--samples", "1", "-o", str(folder),
+                                    "--jobs", "2", "--checkpoint-every", "1", "--no-figures"],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        checkpoint = folder / "sample-1" / "shear-0.751.checkpoint.h5"
+        deadline = time.time() + 300
+        while not checkpoint.exists() and time.time() < deadline and process.poll() is None:
+            time.sleep(0.2)
+        process.send_signal(signal.SIGTERM)
+        _, err = process.communicate()
+        self.assertNotEqual(process.returncode, 0, "the reproduction ended before it could be interrupted")
+        self.assertIn("interrupted", err)
+        self.assertTrue(checkpoint.exists(), err)
+        resumed = reproduce(folder, "--samples", "1", "--resume", "--no-figures")
+        self.assertEqual(resumed.returncode, 0, resumed.stdout + resumed.stderr)
+        self.assertIn("runs to do", resumed.stdout)
+        for name in ("prepare",) + tuple(f"shear-{v}" for v in VOLUME_FRACTIONS):
+            with self.subTest(run=name):
+                a = datasets(folder / "sample-1" / f"{name}.h5")
+                b = datasets(self.folder / "sample-1" / f"{name}.h5")
+                self.assertEqual(a.keys(), b.keys())
+                for key in a:
+                    self.assertTrue(same(a[key], b[key]), key)
+        again = reproduce(folder, "--samples", "1", "--resume", "--no-figures")
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertIn("0 runs to do", again.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
