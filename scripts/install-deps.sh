@@ -10,7 +10,7 @@ packages=(
   libgtest-dev librapidcheck-dev libbenchmark-dev
   libhdf5-dev hdf5-tools
   libtomlplusplus-dev libcli11-dev libssl-dev
-  python3-numpy python3-h5py python3-matplotlib
+  python3-numpy python3-h5py python3-matplotlib python3-scipy  # scipy: the periodic k-d tree of scripts/plot-reproduction
   lammps openmpi-bin  # the first code judged against the golden set (docs/lammps.md)
   clang libclang-rt-14-dev  # libFuzzer and its sanitizers, for scripts/fuzz (docs/hard-cases.md)
 )

@@ -18,6 +18,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import tomllib
 import unittest
 from pathlib import Path
 
@@ -101,6 +102,28 @@ class Reproduce(unittest.TestCase):
             with self.subTest(claim=key):
                 self.assertTrue(by_id[key]["holds"], json.dumps(by_id[key], indent=1))
         self.assertTrue(self.report["every_probe_relaxed"])
+
+    def test_the_hessian_route_obeys_the_identity_of_the_cross_moduli(self):
+        """A2 = (3/2) A1 + sigma_dev^s at an equilibrium (docs/model.md, "The cross moduli").
+
+        Exact for the relaxed energy's tangent; the base states are relaxed to
+        r_F <= tau only, and a residual force of relative size tau shifts each
+        stress and stiffness sum by a relative amount of order tau, so the
+        residual is of order tau P; the factor 10 covers that order-one
+        constant (1.6 at most in the 60 probes of docs/reproduction.md).
+        """
+        checked = 0
+        for path in sorted(self.folder.glob("sample-*/shear-*.h5")):
+            with h5py.File(path, "r") as f:
+                tau = tomllib.loads(f["scene"][()].decode())["probes"]["unbalanced_force"]
+                p = f["stages/2_shear/probes"]
+                a1, a2 = p["moduli_hessian"][:, 1], p["moduli_hessian"][:, 2]
+                residual = np.abs(a2 - 1.5 * a1 - p["stress_dev_signed"][()])
+                bound = 10 * tau * p["pressure"][()]
+                self.assertTrue(np.all(residual <= bound), f"{path}: {residual / bound}")
+                self.assertTrue(np.any(np.abs(p["stress_dev_signed"][()]) > 100 * bound), "a stress term too small to test")
+                checked += len(a1)
+        self.assertEqual(checked, 3 * 4 * 6)
 
     def test_the_extended_xyz_has_every_sphere_and_the_box(self):
         lines = (self.folder / "visual" / "shear-0.751.xyz").read_text().splitlines()
