@@ -110,7 +110,7 @@ class Reproduce(unittest.TestCase):
         r_F <= tau only, and a residual force of relative size tau shifts each
         stress and stiffness sum by a relative amount of order tau, so the
         residual is of order tau P; the factor 10 covers that order-one
-        constant (1.6 at most in the 60 probes of docs/reproduction.md).
+        constant (1.6 at most in the 72 probes measured, docs/model.md).
         """
         checked = 0
         for path in sorted(self.folder.glob("sample-*/shear-*.h5")):

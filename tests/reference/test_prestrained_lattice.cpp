@@ -131,5 +131,27 @@ TEST(PrestrainedLattice, CrossModuliAreNonzeroAndDistinctUnderAPureShearPrestrai
   }
 }
 
+// docs/model.md, "The cross moduli": at an equilibrium the tangent moduli obey
+// A2 = (3/2) A1 + sigma_dev^s (a symmetric stiffness in the work-conjugate
+// pairs (P, 3 eps_v), (2/3 sigma_dev, eps_dev), plus the pre-stress).  A
+// Bravais lattice is an exact equilibrium, so the identity holds to the
+// round-off of the moduli's sums, in every lattice and at every pre-strain,
+// stable or not: a check of (P1)-(P2) derived independently of them.
+TEST(PrestrainedLattice, CrossModuliObeyTheWorkConjugacyIdentity) {
+  using std::abs;
+  using std::sqrt;
+  for (CubicLattice lattice : lattices)
+    for (const Real& s : {Real(0), Real("0.004"), Real("-0.02")}) {
+      const Real delta0 = kRadius / 10;
+      const auto m = prestrained_lattice_moduli(lattice, kRadius, kSpring, delta0, pure_shear(s));
+      const Tensor2<Real> sigma = lattice_stress_at_strain(lattice, kRadius, kSpring, delta0, pure_shear(s));
+      const Real stress_dev_signed = sqrt(Real(3)) / 2 * (sigma[0][0] - sigma[2][2]);
+      EXPECT_LE(abs(m.A2 - Real(3) / 2 * m.A1 - stress_dev_signed), roundoff_scale())
+          << name(lattice) << " s = " << str(s) << ": A1 " << str(m.A1) << " A2 " << str(m.A2) << " sigma_dev^s "
+          << str(stress_dev_signed);
+      if (s != 0) EXPECT_GT(abs(stress_dev_signed), 1e6 * roundoff_scale()) << "a pre-stress too small to test";
+    }
+}
+
 }  // namespace
 }  // namespace veridem::reference::testing
