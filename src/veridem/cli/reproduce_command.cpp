@@ -140,7 +140,7 @@ Command add_reproduce_command(CLI::App& app) {
     }
     std::vector<PlannedRun> runs;
     const std::vector<ChildJob> jobs = jobs_to_run(plan, *args, runs);
-    std::printf("veridem reproduce --scale %s: %u samples in %s, %zu runs to do, %u at a time\n", plan.scale.c_str(),
+    std::printf("veridem reproduce --scale %s --samples %u in %s: %zu runs to do, %u at a time\n", plan.scale.c_str(),
                 plan.samples, plan.folder.c_str(), jobs.size(), args->jobs);
     std::fflush(stdout);
     const std::vector<JobReport> reports = run_child_jobs(jobs, args->jobs);
