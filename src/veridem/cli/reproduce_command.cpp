@@ -46,8 +46,9 @@ std::vector<ChildJob> jobs_to_run(const ReproductionPlan& plan, const ReproduceA
       const std::string stem = fs::path(scene.file).stem().string();
       const std::string output = stem + ".h5";
       if (fs::exists(folder / output)) continue;
-      std::vector<std::string> arguments{"run", scene.file, "-o", output, "--checkpoint-every",
-                                         std::to_string(args.checkpoint_every)};
+      char every[32];
+      std::snprintf(every, sizeof every, "%.17g", args.checkpoint_every);
+      std::vector<std::string> arguments{"run", scene.file, "-o", output, "--checkpoint-every", every};
       if (fs::exists(folder / checkpoint_path(output))) arguments.push_back("--resume");
       const bool is_preparation = stem == "prepare";
       jobs.push_back(ChildJob{sample + "/" + stem, folder, {}, arguments, folder / (stem + ".log"),
