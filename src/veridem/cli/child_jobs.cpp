@@ -94,7 +94,8 @@ class StatusLine {
 
 }  // namespace
 
-std::vector<JobReport> run_child_jobs(const std::vector<ChildJob>& jobs, unsigned parallel) {
+std::vector<JobReport> run_child_jobs(const std::vector<ChildJob>& jobs, unsigned parallel,
+                                      const std::function<void(std::size_t, const JobReport&)>& ended_hook) {
   const std::filesystem::path executable = this_executable();
   std::vector<JobReport> reports(jobs.size());
   std::vector<bool> ended(jobs.size(), false), begun(jobs.size(), false);
@@ -149,6 +150,7 @@ std::vector<JobReport> run_child_jobs(const std::vector<ChildJob>& jobs, unsigne
       std::snprintf(line, sizeof line, "%s: %s (%.0f s)", ok ? "done" : "FAILED", jobs[r.job].name.c_str(),
                     report.wall_seconds);
       status.event(line);
+      if (ended_hook) ended_hook(r.job, report);
       continue;
     }
     if (pid < 0 && errno != EINTR) throw std::runtime_error(std::string("waiting for the jobs: ") + std::strerror(errno));

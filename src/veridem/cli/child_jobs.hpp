@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct JobReport {
 // Runs every job whose needs succeed; a job whose need failed is not run.
 // Blocks until all have ended.  SIGINT, SIGTERM or SIGHUP stops the running
 // jobs (SIGTERM to each) and starts no more.
-std::vector<JobReport> run_child_jobs(const std::vector<ChildJob>& jobs, unsigned parallel);
+// `ended` is called as each job ends (with its index), so that what is known
+// is saved even if this process is killed later.
+std::vector<JobReport> run_child_jobs(const std::vector<ChildJob>& jobs, unsigned parallel,
+                                      const std::function<void(std::size_t, const JobReport&)>& ended = {});
 
 }  // namespace veridem::cli

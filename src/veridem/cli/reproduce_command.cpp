@@ -60,22 +60,18 @@ std::vector<ChildJob> jobs_to_run(const ReproductionPlan& plan, const ReproduceA
   return jobs;
 }
 
-// One line per run to DIR/timings.csv (appended: a resumed reproduction keeps
-// the earlier lines).
-void append_timings(const fs::path& folder, const std::vector<PlannedRun>& runs, const std::vector<JobReport>& reports) {
+// A run's line in DIR/timings.csv, written as it ends (appended: a resumed
+// reproduction keeps the earlier lines).
+void append_timing(const fs::path& folder, const PlannedRun& run, const JobReport& r) {
   const fs::path path = folder / "timings.csv";
   const bool fresh = !fs::exists(path);
   std::ofstream out(path, std::ios::app);
   if (fresh) out << "sample,run,outcome,wall_s,cpu_s,max_rss_mib\n";
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const JobReport& r = reports[i];
-    if (r.outcome == JobOutcome::not_run) continue;
-    char line[256];
-    std::snprintf(line, sizeof line, "%s,%s,%s,%.1f,%.1f,%.1f\n", runs[i].sample.c_str(), runs[i].scene.c_str(),
-                  r.outcome == JobOutcome::succeeded ? "done" : "failed", r.wall_seconds, r.cpu_seconds,
-                  static_cast<double>(r.max_rss_kib) / 1024.0);
-    out << line;
-  }
+  char line[256];
+  std::snprintf(line, sizeof line, "%s,%s,%s,%.1f,%.1f,%.1f\n", run.sample.c_str(), run.scene.c_str(),
+                r.outcome == JobOutcome::succeeded ? "done" : "failed", r.wall_seconds, r.cpu_seconds,
+                static_cast<double>(r.max_rss_kib) / 1024.0);
+  out << line;
 }
 
 int report_failures(const std::vector<ChildJob>& jobs, const std::vector<JobReport>& reports) {
@@ -144,8 +140,8 @@ Command add_reproduce_command(CLI::App& app) {
     std::printf("veridem reproduce --scale %s --samples %u in %s: %zu runs to do, %u at a time\n", plan.scale.c_str(),
                 plan.samples, plan.folder.c_str(), jobs.size(), args->jobs);
     std::fflush(stdout);
-    const std::vector<JobReport> reports = run_child_jobs(jobs, args->jobs);
-    append_timings(plan.folder, runs, reports);
+    const std::vector<JobReport> reports = run_child_jobs(
+        jobs, args->jobs, [&](std::size_t i, const JobReport& r) { append_timing(plan.folder, runs[i], r); });
     if (const int failed = report_failures(jobs, reports)) {
       std::fprintf(stderr, "veridem reproduce: %d runs did not complete; what completed is kept: fix the cause and "
                            "continue with --resume\n", failed);
