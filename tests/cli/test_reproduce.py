@@ -7,7 +7,7 @@ Run by ctest as: /usr/bin/python3 test_reproduce.py VERIDEM_BINARY
   the sample-to-sample spread as tolerance (scripts/plot-reproduction decides
   each claim; the criteria are in docs/reproduction.md);
 * an interrupted reproduction resumed with --resume ends with the same files,
-  dataset for dataset, as an uninterrupted one;
+  dataset for dataset, as an uninterrupted one (every dataset's bytes, every attribute);
 * an occupied folder is refused and left as it was, and so is --resume with
   other options than the reproduction was begun with.
 """
@@ -25,6 +25,9 @@ from pathlib import Path
 import h5py
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from h5_contents import contents  # noqa: E402
+
 VERIDEM = sys.argv[1]
 VOLUME_FRACTIONS = ("0.706", "0.751", "0.800", "0.812")
 
@@ -39,25 +42,6 @@ HOLD_AT_REDUCED_SCALE = ("stress_dev_rises_and_saturates", "stress_dev_order", "
 def reproduce(folder, *options):
     return subprocess.run([VERIDEM, "reproduce", "--scale", "reduced", "-o", str(folder), *options],
                           capture_output=True, text=True)
-
-
-def datasets(path):
-    """Every dataset and attribute of an HDF5 file, by name."""
-    found = {}
-    with h5py.File(path, "r") as f:
-        def visit(name, obj):
-            for key, value in obj.attrs.items():
-                found[f"{name}@{key}"] = np.asarray(value)
-            if isinstance(obj, h5py.Dataset):
-                found[name] = np.asarray(obj[()])
-        f.visititems(visit)
-        for key, value in f.attrs.items():
-            found[f"@{key}"] = np.asarray(value)
-    return found
-
-
-def same(a, b):
-    return np.array_equal(a, b, equal_nan=a.dtype.kind in "fc" and b.dtype.kind in "fc")
 
 
 def digest(folder):
@@ -167,11 +151,10 @@ class Reproduce(unittest.TestCase):
         self.assertIn("runs to do", resumed.stdout)
         for name in ("prepare",) + tuple(f"shear-{v}" for v in VOLUME_FRACTIONS):
             with self.subTest(run=name):
-                a = datasets(folder / "sample-1" / f"{name}.h5")
-                b = datasets(self.folder / "sample-1" / f"{name}.h5")
+                a = contents(folder / "sample-1" / f"{name}.h5")
+                b = contents(self.folder / "sample-1" / f"{name}.h5")
                 self.assertEqual(a.keys(), b.keys())
-                for key in a:
-                    self.assertTrue(same(a[key], b[key]), key)
+                self.assertEqual([key for key in a if a[key] != b[key]], [])
         again = reproduce(folder, "--samples", "1", "--resume", "--no-figures")
         self.assertEqual(again.returncode, 0, again.stderr)
         self.assertIn("0 runs to do", again.stdout)

@@ -30,6 +30,9 @@ import unittest
 os.environ["HDF5_USE_FILE_LOCKING"] = "FALSE"
 import h5py  # noqa: E402 (after the environment it reads)
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from h5_contents import contents  # noqa: E402
+
 VERIDEM = sys.argv[1]
 
 SCENE = """seed = 7
@@ -74,24 +77,6 @@ duration = 2e-5
 [output]
 sample_every = 200
 """
-
-
-def contents(path):
-    """Every dataset's bytes and every attribute of a file, by path."""
-    out = {}
-    with h5py.File(path, "r") as f:
-        for k, v in f.attrs.items():
-            out["/@" + k] = repr(v)
-
-        def visit(name, obj):
-            if isinstance(obj, h5py.Dataset):
-                value = obj[()]
-                out[name] = value if isinstance(value, bytes) else value.tobytes()
-            for k, v in obj.attrs.items():
-                out[name + "@" + k] = repr(v)
-
-        f.visititems(visit)
-    return out
 
 
 def checkpoint_label(path):
