@@ -29,8 +29,8 @@ struct ReproduceArgs {
   double checkpoint_every = 300;
 };
 
-struct PlannedRun {
-  std::string sample, scene, output;
+struct PlannedRun {  // the columns of timings.csv
+  std::string sample, scene;
 };
 
 // The runs still to do: a run whose output exists is complete (veridem run
@@ -53,7 +53,7 @@ std::vector<ChildJob> jobs_to_run(const ReproductionPlan& plan, const ReproduceA
       const bool is_preparation = stem == "prepare";
       jobs.push_back(ChildJob{sample + "/" + stem, folder, {}, arguments, folder / (stem + ".log"),
                               is_preparation ? std::vector<std::size_t>{} : needs});
-      runs.push_back(PlannedRun{sample, stem, output});
+      runs.push_back(PlannedRun{sample, stem});
       if (is_preparation) needs = {jobs.size() - 1};
     }
   }
