@@ -25,5 +25,10 @@ set_tests_properties(hard_long_undamped_run_ten_million_steps PROPERTIES LABELS 
 # nothing saved overwritten and no output written.
 add_test(NAME hard_guard_cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_guard_cli.py $<TARGET_FILE:veridem>)
 set_tests_properties(hard_guard_cli PROPERTIES LABELS default)
-add_test(NAME hard_checkpoint_resume COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_checkpoint_cli.py $<TARGET_FILE:veridem>)
-set_tests_properties(hard_checkpoint_resume PROPERTIES LABELS default)
+# Checkpoints: killed and resumed runs end bit-identical (the slow part), and
+# refusals of missing, damaged or foreign checkpoints (unittest -k patterns).
+add_test(NAME hard_checkpoint_resume COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_checkpoint_cli.py $<TARGET_FILE:veridem>
+         -k killed_many_times)
+add_test(NAME hard_checkpoint_refusals COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_checkpoint_cli.py $<TARGET_FILE:veridem>
+         -k refused)
+set_tests_properties(hard_checkpoint_resume hard_checkpoint_refusals PROPERTIES LABELS default)

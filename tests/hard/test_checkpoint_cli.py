@@ -14,7 +14,10 @@ run; --resume without one, or from a checkpoint that is truncated, damaged
 or of another scene, fails with a message naming the file and writes
 nothing.
 
-Run by ctest as: /usr/bin/python3 test_checkpoint_cli.py VERIDEM_BINARY
+Run by ctest as: /usr/bin/python3 test_checkpoint_cli.py VERIDEM_BINARY [-k PATTERN ...]
+(ctest `hard_checkpoint_resume` takes the kill-and-resume tests, ctest
+`hard_checkpoint_refusals` the rest; the sanitized CI step runs only the
+second, docs/hard-cases.md "Sanitizers").
 """
 import os
 import random
@@ -88,6 +91,8 @@ def checkpoint_label(path):
         return None
 
 
+# Every test's name holds "killed_many_times" or "refused": ctest runs the two
+# sets as separate tests (tests/hard/CMakeLists.txt).
 class Resume(unittest.TestCase):
     def setUp(self):
         self.folder = tempfile.TemporaryDirectory()
@@ -169,7 +174,7 @@ class Resume(unittest.TestCase):
         self.assertIsNotNone(checkpoint_label(checkpoint))
         return checkpoint
 
-    def test_a_fresh_run_does_not_overwrite_a_checkpoint(self):
+    def test_a_fresh_run_over_a_checkpoint_is_refused_and_keeps_it(self):
         scene, out = self.scene(), os.path.join(self.dir, "r.h5")
         checkpoint = self.interrupted_checkpoint(scene, out)
         with open(checkpoint, "rb") as f:
@@ -224,4 +229,4 @@ class Resume(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    unittest.main(argv=sys.argv[:1] + sys.argv[2:], verbosity=2)
