@@ -72,7 +72,9 @@ TYPED_TEST(ContactExtremes, AnOverlapOfOneFemtoRadiusIsResolvedWhereThePrecision
   EXPECT_GE(f, 0);
   EXPECT_LE(abs(f - k * delta), bound);
   const bool resolved = bound < k * delta / 10;
-  if (resolved) EXPECT_EQ(contacts_of(sim), 1);
+  if (resolved) {
+    EXPECT_EQ(contacts_of(sim), 1);
+  }
   std::printf("[%s] delta = 1e-15 r: %s, f / (k delta) = %.6g, bound / (k delta) = %.3g\n",
               std::string(precision_name<T>()).c_str(), resolved ? "resolved" : "below the position spacing",
               double(f / (k * delta)), double(bound / (k * delta)));

@@ -74,7 +74,9 @@ TYPED_TEST(NearJamming, ProbesMatchTheExactLatticeAboveTheRoundOffFloor) {
                 error_B / double(exact.B), error_G / double(exact.G), entry_bound / double(exact.B));
     for (const auto& mode : p.modes) EXPECT_EQ(mode.opened + mode.closed, 0u) << "the amplitude keeps every contact";
     const bool wide = std::numeric_limits<T>::digits > 100;
-    if (wide || m == 6) EXPECT_TRUE(p.relaxed()) << "delta0/d 1e-" << m;
+    if (wide || m == 6) {
+      EXPECT_TRUE(p.relaxed()) << "delta0/d 1e-" << m;
+    }
     if (!p.relaxed()) continue;  // the floor is above tau: said, not asserted
     EXPECT_LE(error_B, entry_bound) << "delta0/d 1e-" << m;
     EXPECT_LE(error_G, entry_bound) << "delta0/d 1e-" << m;

@@ -49,6 +49,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <string>
 
 namespace veridem::testing {
@@ -60,6 +61,10 @@ struct CollisionCase {
 inline std::string describe(const CollisionCase& c) {
   return "r1=" + c.r1 + " r2=" + c.r2 + " gamma=" + c.gamma + " gamma_b=" + c.gamma_b + " end=" + c.end + " v0=" + c.v0;
 }
+
+// So that rapidcheck prints a failing case: found by argument-dependent
+// lookup, so it lives in the case's own namespace.
+inline void showValue(const CollisionCase& c, std::ostream& os) { os << describe(c); }
 
 inline CollideInput collide_input(const CollisionCase& c, int divisor, Precision precision) {
   CollideInput in;

@@ -84,7 +84,9 @@ TEST_F(PrecisionAgreement, DoubleAndWiderAreWithinTheTimeStepError) {
       const double p = precision_error(run, o), t = time_step_error(o);
       std::printf("%-12s %-10s precision error %.3e   time-step error %.3e   ratio %.2e\n",
                   std::string(precision_names[run]).c_str(), o.name, p, t, p / t);
-      if (run > 0) EXPECT_LT(p, t) << o.name << " in " << precision_names[run];
+      if (run > 0) {
+        EXPECT_LT(p, t) << o.name << " in " << precision_names[run];
+      }
     }
   }
 }

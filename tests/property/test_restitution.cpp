@@ -27,9 +27,6 @@ namespace {
 using Case = testing::CollisionCase;
 using testing::describe;
 
-// So that rapidcheck prints a failing case (found by argument-dependent lookup).
-void showValue(const Case& c, std::ostream& os) { os << describe(c); }
-
 template <class T> void check_convergence(const Case& c, std::initializer_list<int> divisors = {200, 1600}) {
   for (int n : divisors) {
     const testing::CollisionErrors m = testing::collision_errors<T>(c, n);
@@ -82,7 +79,7 @@ TYPED_TEST_SUITE(Collide, testing::AllPrecisions, testing::PrecisionName);
 TYPED_TEST(Collide, SetsUpTheDocumentedProblem) {
   using T = TypeParam;
   using std::abs;
-  for (const std::string& end : {"overlap", "force"}) {
+  for (const char* end : {"overlap", "force"}) {
     const Case unequal{"0.5e-3", "1.5e-3", "2", "0.1", end, "3"};
     const CollideInput in = testing::collide_input(unequal, 50, PrecisionOf<T>::value);
     const CollideResult r = collide_in<T>(in);

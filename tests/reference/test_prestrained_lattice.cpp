@@ -149,7 +149,9 @@ TEST(PrestrainedLattice, CrossModuliObeyTheWorkConjugacyIdentity) {
       EXPECT_LE(abs(m.A2 - Real(3) / 2 * m.A1 - stress_dev_signed), roundoff_scale())
           << name(lattice) << " s = " << str(s) << ": A1 " << str(m.A1) << " A2 " << str(m.A2) << " sigma_dev^s "
           << str(stress_dev_signed);
-      if (s != 0) EXPECT_GT(abs(stress_dev_signed), 1e6 * roundoff_scale()) << "a pre-stress too small to test";
+      if (s != 0) {
+        EXPECT_GT(abs(stress_dev_signed), 1e6 * roundoff_scale()) << "a pre-stress too small to test";
+      }
     }
 }
 

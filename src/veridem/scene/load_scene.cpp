@@ -356,7 +356,7 @@ void read_stages(const Reader& r, const toml::node& node, Scene& scene) {
     }
     const std::size_t index = static_cast<std::size_t>(found - std::begin(stage_types));
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((index == I ? (stage.spec = read_stage<std::variant_alternative_t<I, StageSpec>>(r, t, entry), true) : false) || ...);
+      (void)((index == I ? (stage.spec = read_stage<std::variant_alternative_t<I, StageSpec>>(r, t, entry), true) : false) || ...);
     }(std::make_index_sequence<std::variant_size_v<StageSpec>>{});
     scene.stages.push_back(stage);
   }
