@@ -13,6 +13,7 @@ Run by ctest as: /usr/bin/python3 test_reproduce.py VERIDEM_BINARY
 """
 import hashlib
 import json
+import shutil
 import signal
 import subprocess
 import sys
@@ -56,6 +57,10 @@ class Reproduce(unittest.TestCase):
         cls.outcome = reproduce(cls.folder, "--samples", "3")
         claims = cls.folder / "figures" / "claims.json"
         cls.report = json.loads(claims.read_text()) if claims.exists() else None
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.root)
 
     def test_three_samples_complete_with_every_output(self):
         self.assertEqual(self.outcome.returncode, 0, self.outcome.stdout + self.outcome.stderr)
