@@ -5,6 +5,7 @@ project(veridem VERSION 0.1.0 LANGUAGES C CXX)
 option(VERIDEM_BUILD_TESTS "Build the test suite" ON)
 option(VERIDEM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(VERIDEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(VERIDEM_UNITY_BUILD "Compile each test program and the CLI as one translation unit (docs/building.md)" ON)
 option(VERIDEM_FUZZ "Configure the libFuzzer targets of tests/fuzz (clang only; scripts/fuzz)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE)

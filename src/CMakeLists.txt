@@ -78,3 +78,6 @@ target_sources(veridem PRIVATE veridem/cli/check_command.cpp)  # veridem check: 
 target_sources(veridem PRIVATE veridem/cli/export_command.cpp)  # veridem export lammps
 target_link_libraries(veridem PRIVATE veridem_golden::veridem_golden)
 veridem_precompile(veridem NUMERIC)
+# One translation unit (docs/building.md, "Unity builds"): the commands share
+# one parse of the headers and one copy of the templates they instantiate.
+set_target_properties(veridem PROPERTIES UNITY_BUILD ${VERIDEM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 0)

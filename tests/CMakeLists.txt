@@ -1,6 +1,13 @@
 # Test suites (docs/verification.md maps each claim to its test).
 #   ctest -L default   the suite CI runs (under 15 minutes on 2 cores)
 #   ctest -L slow      longer checks, run by scripts/run-tests --all
+# Each test program compiles as one translation unit (docs/building.md,
+# "Unity builds"): its files share one parse of the headers and one copy of
+# every template they instantiate.  Each file keeps its helpers in a
+# namespace named after it, so that the files do not collide.
+set(CMAKE_UNITY_BUILD ${VERIDEM_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
+
 add_subdirectory(reference)
 add_subdirectory(unit)
 add_subdirectory(property)

@@ -30,7 +30,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_box_strain {
 
 template <class T> class BoxStrain : public ::testing::Test {};
 TYPED_TEST_SUITE(BoxStrain, testing::AllPrecisions, testing::PrecisionName);
@@ -87,5 +87,5 @@ TYPED_TEST(BoxStrain, CompressionEndsOnItsTargetToRoundOffWhateverTheStepCount) 
   }
 }
 
-}  // namespace
+}  // namespace test_box_strain
 }  // namespace veridem

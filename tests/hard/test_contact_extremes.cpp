@@ -10,7 +10,7 @@
 #include <limits>
 
 namespace veridem {
-namespace {
+namespace test_contact_extremes {
 
 using hard::Spring;
 
@@ -151,5 +151,5 @@ TYPED_TEST(ContactExtremes, ACrossingOfThePeriodicBoundaryAThousandTimesLosesOnl
   }
 }
 
-}  // namespace
+}  // namespace test_contact_extremes
 }  // namespace veridem

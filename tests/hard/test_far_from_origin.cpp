@@ -28,7 +28,7 @@
 #include <tuple>
 
 namespace veridem {
-namespace {
+namespace test_far_from_origin {
 
 template <class T> std::set<std::pair<std::size_t, std::size_t>> contact_set(const Simulation<hard::Spring, T>& sim) {
   std::set<std::pair<std::size_t, std::size_t>> out;
@@ -75,5 +75,5 @@ TEST(FarFromOrigin, OffsetByAMillionRadiiEqualsTheCentredBoxInDouble) { offset_e
 TEST(FarFromOrigin, OffsetByAMillionRadiiEqualsTheCentredBoxInLongDouble) { offset_equals_centred<long double>(); }
 TEST(FarFromOrigin, OffsetByAMillionRadiiEqualsTheCentredBoxInFloat128) { offset_equals_centred<float128>(); }
 
-}  // namespace
+}  // namespace test_far_from_origin
 }  // namespace veridem

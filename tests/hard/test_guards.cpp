@@ -10,7 +10,7 @@
 #include <limits>
 
 namespace veridem {
-namespace {
+namespace test_guards {
 
 using hard::Spring;
 
@@ -104,5 +104,5 @@ TYPED_TEST(Guards, CoincidentCentresStopTheRunWithAClearMessage) {
                      "the driving is far too large, or the input places them so");
 }
 
-}  // namespace
+}  // namespace test_guards
 }  // namespace veridem

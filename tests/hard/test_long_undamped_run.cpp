@@ -22,7 +22,7 @@
 #include <cmath>
 
 namespace veridem {
-namespace {
+namespace test_long_undamped_run {
 
 void long_run(long steps) {
   using T = double;
@@ -64,5 +64,5 @@ void long_run(long steps) {
 TEST(LongUndampedRun, HundredThousandSteps) { long_run(100000); }
 TEST(LongUndampedRun, TenMillionSteps) { long_run(10000000); }
 
-}  // namespace
+}  // namespace test_long_undamped_run
 }  // namespace veridem

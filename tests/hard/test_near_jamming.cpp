@@ -35,7 +35,7 @@
 #include <limits>
 
 namespace veridem {
-namespace {
+namespace test_near_jamming {
 
 template <class T> class NearJamming : public ::testing::Test {};
 using FloorPrecisions = ::testing::Types<double, float128, bin50>;
@@ -83,5 +83,5 @@ TYPED_TEST(NearJamming, ProbesMatchTheExactLatticeAboveTheRoundOffFloor) {
   }
 }
 
-}  // namespace
+}  // namespace test_near_jamming
 }  // namespace veridem

@@ -19,7 +19,7 @@
 #include <cmath>
 
 namespace veridem {
-namespace {
+namespace test_overdamped {
 
 using SpringDashpot = SpringDashpotModel;
 
@@ -58,5 +58,5 @@ TYPED_TEST(Overdamped, APairThreeTimesCriticallyDampedNeverSeparatesAndRunsStabl
   EXPECT_GT(checked, 100);
 }
 
-}  // namespace
+}  // namespace test_overdamped
 }  // namespace veridem

@@ -24,7 +24,7 @@
 #include <cmath>
 
 namespace veridem {
-namespace {
+namespace test_polydispersity {
 
 using hard::Paper;
 
@@ -109,5 +109,5 @@ void polydisperse_run(double w) {
 TEST(Polydispersity, WidthRatioTen) { polydisperse_run(10); }
 TEST(Polydispersity, WidthRatioThirty) { polydisperse_run(30); }
 
-}  // namespace
+}  // namespace test_polydispersity
 }  // namespace veridem

@@ -13,7 +13,7 @@
 #include <cmath>
 
 namespace veridem {
-namespace {
+namespace test_time_step_limit {
 
 using hard::Spring;
 
@@ -122,5 +122,5 @@ TYPED_TEST(TimeStepLimit, AnIsolatedPairJustBelowTheLimitRuns) {
   EXPECT_GT(sim.system().particles.velocity[1].x(), 0);
 }
 
-}  // namespace
+}  // namespace test_time_step_limit
 }  // namespace veridem

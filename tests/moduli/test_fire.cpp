@@ -17,7 +17,7 @@
 #include <random>
 
 namespace veridem {
-namespace {
+namespace test_fire {
 
 // ---------------------------------------------------------------- lattice
 // A perturbed fcc lattice relaxes back to the lattice, whose stress is known
@@ -114,5 +114,5 @@ TEST(FireRandomPacking, PlusAndMinusStepsAgreeWithTheHessian) {
   }
 }
 
-}  // namespace
+}  // namespace test_fire
 }  // namespace veridem

@@ -11,7 +11,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_fire_vs_damped {
 
 ProbeResult<double> probe(RelaxationMethod method, double e, double tau) {
   const ProbeSettings<double> settings{e, {tau, 1e-2, method}};
@@ -57,5 +57,5 @@ TEST(FireVsDamped, ModuliEqualThoseOfTheDampedRelaxationWithinTheCriterion) {
   EXPECT_LT(total_steps(fire), total_steps(damped)) << "FIRE is there to be faster";
 }
 
-}  // namespace
+}  // namespace test_fire_vs_damped
 }  // namespace veridem

@@ -30,7 +30,7 @@
 #include <limits>
 
 namespace veridem {
-namespace {
+namespace test_hcp_lattice {
 
 using Spring = SpringModel;
 using R = bin50;
@@ -179,5 +179,5 @@ TEST(HcpProbe, FireProbeRelaxesToTheClosedFormsInFloat128) {
   check_probe_on_hcp<float128>(float128(1e-20), RelaxationMethod::fire);
 }
 
-}  // namespace
+}  // namespace test_hcp_lattice
 }  // namespace veridem

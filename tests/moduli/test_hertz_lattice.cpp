@@ -27,7 +27,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_hertz_lattice {
 
 using Hertz = HertzModel;
 
@@ -66,5 +66,5 @@ TYPED_TEST(HertzLattice, HessianRouteGivesTheClosedForms) {
   }
 }
 
-}  // namespace
+}  // namespace test_hertz_lattice
 }  // namespace veridem

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace test_hessian_route {
 
 using namespace veridem;
 using veridem::testing::cast_system;
@@ -347,4 +347,4 @@ TEST(HessianRouteBound, RelaxationNeverStiffensTheProbedMode) {
   check_relaxation_bound(looser_packing);
 }
 
-}  // namespace
+}  // namespace test_hessian_route

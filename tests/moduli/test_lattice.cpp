@@ -50,7 +50,7 @@
 #include <cstdio>
 #include <limits>
 
-namespace {
+namespace test_lattice {
 
 using namespace veridem;
 using Spring = SpringModel;
@@ -248,4 +248,4 @@ TEST(Lattice, RefusesBoxesTheCellListCannotHandle) {
   EXPECT_THROW(cubic_lattice<double>(LatticeKind::fcc, 2, r, 0.0, 2000), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace test_lattice

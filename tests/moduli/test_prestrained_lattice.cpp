@@ -48,7 +48,7 @@
 #include <limits>
 
 namespace veridem {
-namespace {
+namespace test_prestrained_lattice {
 
 using Spring = SpringModel;
 using R = bin50;
@@ -222,5 +222,5 @@ TYPED_TEST(PrestrainedLattice, ProbeRouteGivesTheExactSecantAndTangentModuli) {
   }
 }
 
-}  // namespace
+}  // namespace test_prestrained_lattice
 }  // namespace veridem

@@ -15,7 +15,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_probe_route {
 
 // ---------------------------------------------------------------- lattices
 // A lattice is an exact equilibrium before and after any homogeneous step
@@ -191,5 +191,5 @@ TEST(ProbeRandomPacking, CrossModuliOfAnIsotropicPackingAreSmall) {
   EXPECT_GT(m.G, 0) << "a jammed packing resists shear";
 }
 
-}  // namespace
+}  // namespace test_probe_route
 }  // namespace veridem

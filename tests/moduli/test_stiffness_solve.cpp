@@ -15,7 +15,7 @@
 #include <limits>
 
 namespace veridem {
-namespace {
+namespace test_stiffness_solve {
 
 template <class T> struct Problem {
   SparseMatrixOf<T> h;  // the reduced Hessian (LR4, LR6)
@@ -146,5 +146,5 @@ TEST(StiffnessSolve, SingularInDoubleIsSolvedInFullPrecision) {
   EXPECT_LE(double((solver.solve(h * exact) - exact).norm()), 1e-18);
 }
 
-}  // namespace
+}  // namespace test_stiffness_solve
 }  // namespace veridem

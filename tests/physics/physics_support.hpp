@@ -65,6 +65,12 @@ template <class M, class T> typename M::template Params<T> params(const T& k, co
   return make_params<M>(k, gamma, gamma_b);
 }
 
+// The paper's model: its parameters (k = 1e8 kg/s^2, gamma = 1 kg/s,
+// gamma_b = 0.1 kg/s) and the same as scene text, for counterexample logs.
+template <class T> typename Paper::template Params<T> paper() { return params<Paper>(stiffness<T>(), T(1), T(1) / 10); }
+inline constexpr const char* paper_effects =
+    "linear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\nbackground_dissipation = { gamma_b = 0.1 }\n";
+
 struct FccRecipe {
   std::array<int, 3> cells;  // conventional FCC cells per edge, 2 .. 3 (N = 4 nx ny nz)
   int overlap_permille;      // o: mean overlap / d

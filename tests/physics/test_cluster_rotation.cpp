@@ -21,7 +21,7 @@
 #include <Eigen/Geometry>
 
 namespace veridem::physics {
-namespace {
+namespace test_cluster_rotation {
 
 RC_GTEST_PROP(Invariance, OpenClusterRotationTransformsStressAndFabricAsTensors, ()) {
   const int n = *rc::gen::inRange(2, 40);
@@ -77,5 +77,5 @@ RC_GTEST_PROP(Invariance, OpenClusterRotationTransformsStressAndFabricAsTensors,
   RC_ASSERT((after.fabric - expected_fabric).cwiseAbs().maxCoeff() <= fabric_bound / volume + product_fabric);
 }
 
-}  // namespace
+}  // namespace test_cluster_rotation
 }  // namespace veridem::physics

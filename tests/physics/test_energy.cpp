@@ -65,7 +65,7 @@
 #include <type_traits>
 
 namespace veridem::physics {
-namespace {
+namespace test_energy {
 
 template <class T> struct Trace {
   std::vector<T> E, D;                  // after every whole step (index 0: the initial state)
@@ -421,5 +421,5 @@ RC_GTEST_PROP(Energy, CollidingDissipativePackingBalancesInDouble, ()) {
   }
 }
 
-}  // namespace
+}  // namespace test_energy
 }  // namespace veridem::physics

@@ -56,7 +56,7 @@
 #include <cstdio>
 
 namespace veridem::physics {
-namespace {
+namespace test_energy_deforming_box {
 
 struct BoxBalance {
   double raw = 0, corrected = 0;  // max_n |residual| / E_0
@@ -181,5 +181,5 @@ TEST(EnergyDeformingBox, DampedBalanceClosesUnderCompressionAndShear) {
     }
 }
 
-}  // namespace
+}  // namespace test_energy_deforming_box
 }  // namespace veridem::physics

@@ -14,11 +14,9 @@
 #include <cmath>
 
 namespace veridem::physics {
-namespace {
+namespace test_fabric {
 
-const char* paper_effects = "linear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\nbackground_dissipation = { gamma_b = 0.1 }\n";
 using M = Paper;
-template <class T> typename M::template Params<T> paper() { return params<M>(stiffness<T>(), T(1), T(1) / 10); }
 
 // Contact pairs (i < j) by brute force.
 template <class T> std::vector<std::pair<std::size_t, std::size_t>> all_contacts(const System<T>& s) {
@@ -135,5 +133,5 @@ template <class T> void check_rattlers(const testing::SystemRecipe& recipe) {
 RC_GTEST_PROP(Fabric, RattlerRemovalLeavesTheFourCoreInDouble, ()) { check_rattlers<double>(*dense_recipes(200)); }
 RC_GTEST_PROP(Fabric, RattlerRemovalLeavesTheFourCoreInFloat128, ()) { check_rattlers<float128>(*dense_recipes(80)); }
 
-}  // namespace
+}  // namespace test_fabric
 }  // namespace veridem::physics

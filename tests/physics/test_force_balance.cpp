@@ -27,7 +27,7 @@
 #include <cmath>
 
 namespace veridem::physics {
-namespace {
+namespace test_force_balance {
 
 template <class T> void check_force_balance(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
@@ -91,5 +91,5 @@ RC_GTEST_PROP(ForceBalance, EqualsTheBruteForceDefinitionInFloat128, ()) {
   check_force_balance<float128>(*testing::system_recipes(60));
 }
 
-}  // namespace
+}  // namespace test_force_balance
 }  // namespace veridem::physics

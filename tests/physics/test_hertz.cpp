@@ -31,7 +31,7 @@
 #include <cmath>
 
 namespace veridem {
-namespace {
+namespace test_hertz {
 
 using Hertz = HertzModel;
 
@@ -93,5 +93,5 @@ TYPED_TEST(HertzCollisionTest, ContactTimeAndRestitutionMatchTheClosedForm) {
     }
 }
 
-}  // namespace
+}  // namespace test_hertz
 }  // namespace veridem

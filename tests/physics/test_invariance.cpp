@@ -30,12 +30,10 @@
 #include <Eigen/Geometry>
 
 namespace veridem::physics {
-namespace {
+namespace test_invariance {
 
-const char* paper_effects = "linear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\nbackground_dissipation = { gamma_b = 0.1 }\n";
 using M = Paper;
 
-template <class T> typename M::template Params<T> paper() { return params<M>(stiffness<T>(), T(1), T(1) / 10); }
 template <class T> T paper_gamma() { return T(1); }
 
 template <class T> ContactSums<T> sums_of(const System<T>& s) {
@@ -355,5 +353,5 @@ RC_GTEST_PROP(Invariance, DeviatoricMagnitudeOfIsotropicTensorsIsZero, ()) {
   RC_ASSERT(deviatoric_magnitude(rotated) <= 290 * u * std::abs(a) * std::sqrt(3.0));
 }
 
-}  // namespace
+}  // namespace test_invariance
 }  // namespace veridem::physics

@@ -25,7 +25,7 @@
 #include <cmath>
 
 namespace veridem::physics {
-namespace {
+namespace test_snapshot {
 
 template <class T> T component_deviatoric(const Mat3<T>& q) {
   using std::sqrt;
@@ -161,5 +161,5 @@ RC_GTEST_PROP(Snapshot, EveryFieldEqualsTheBruteForceDefinitionInFloat128, ()) {
   check_snapshot<float128>(*testing::system_recipes(60), *rates());
 }
 
-}  // namespace
+}  // namespace test_snapshot
 }  // namespace veridem::physics

@@ -18,9 +18,8 @@
 #include <cmath>
 
 namespace veridem::physics {
-namespace {
+namespace test_stress {
 
-const char* paper_effects = "linear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\nbackground_dissipation = { gamma_b = 0.1 }\n";
 
 template <class M, class T> typename M::template Params<T> paper_params() {
   return params<M>(stiffness<T>(), T(1), T(1) / 10);
@@ -311,5 +310,5 @@ RC_GTEST_PROP(Stress, IsStrainDerivativeOfElasticEnergyInBin50, ()) {
   }
 }
 
-}  // namespace
+}  // namespace test_stress
 }  // namespace veridem::physics

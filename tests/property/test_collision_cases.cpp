@@ -17,7 +17,7 @@
 #include <stdexcept>
 
 namespace veridem {
-namespace {
+namespace test_collision_cases {
 
 using testing::CollisionCase;
 
@@ -87,5 +87,5 @@ TEST(CollisionCases, OverdampedPairWithTheOverlapEndNeverSeparates) {
   }
 }
 
-}  // namespace
+}  // namespace test_collision_cases
 }  // namespace veridem

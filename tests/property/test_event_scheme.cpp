@@ -50,7 +50,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_event_scheme {
 
 struct Errors {
   double e, t_c;              // |measured/exact - 1|
@@ -209,5 +209,5 @@ max_duration = 1e-4
   std::printf("compress: %s; relax: %s\n", run.records[1].outcome.c_str(), run.records[2].outcome.c_str());
 }
 
-}  // namespace
+}  // namespace test_event_scheme
 }  // namespace veridem

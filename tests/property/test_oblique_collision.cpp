@@ -31,7 +31,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_oblique_collision {
 
 using reference::Real;
 
@@ -175,5 +175,5 @@ TEST(ObliqueCollision, NormalPartFollowsTheHeadOnSolutionAndTangentialSpeedIsKep
   check_oblique<long double>("0.3", 12800);
 }
 
-}  // namespace
+}  // namespace test_oblique_collision
 }  // namespace veridem

@@ -19,7 +19,7 @@
 #include <vector>
 
 namespace veridem {
-namespace {
+namespace test_precision_agreement {
 
 const char* scene_text = R"(seed = 5
 [particles]
@@ -98,5 +98,5 @@ TEST_F(PrecisionAgreement, ErrorNeverGrowsWithPrecision) {
           << o.name << ": " << precision_names[run] << " vs " << precision_names[run - 1];
 }
 
-}  // namespace
+}  // namespace test_precision_agreement
 }  // namespace veridem

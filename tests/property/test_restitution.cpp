@@ -22,7 +22,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_restitution {
 
 using Case = testing::CollisionCase;
 using testing::describe;
@@ -166,5 +166,5 @@ TEST(Restitution, PaperPairIsFirstOrderInDt) {
   }
 }
 
-}  // namespace
+}  // namespace test_restitution
 }  // namespace veridem

@@ -13,7 +13,7 @@
 #include <vector>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_affine_stiffness {
 
 using Contacts = std::vector<ContactData<Real>>;
 
@@ -157,5 +157,5 @@ TEST(AffineStiffness, DoubleAndFloat128Agree) {
   EXPECT_TRUE(near(Real(C[0][1][0][1]), affine_stiffness(contacts, V)[0][1][0][1], 500 * eps_d * S));
 }
 
-}  // namespace
+}  // namespace test_affine_stiffness
 }  // namespace veridem::reference::testing

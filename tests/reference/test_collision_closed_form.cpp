@@ -9,7 +9,7 @@
 #include <cmath>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_collision_closed_form {
 
 const Real kRho(2000), kK(100000000), kGamma(1);
 
@@ -116,5 +116,5 @@ TEST(CollisionClosedForm, DoubleInstantiationAgrees) {
               static_cast<double>(restitution(Real(m_red), Real(k), Real(gamma), ContactEnd::overlap)), 16 * eps);
 }
 
-}  // namespace
+}  // namespace test_collision_closed_form
 }  // namespace veridem::reference::testing

@@ -18,7 +18,7 @@
 #include <cstdio>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_hcp_lattice_moduli {
 
 const Real kRadius("1e-3"), kSpring("1e8");
 Real k_star() { return kSpring / (2 * kRadius); }
@@ -83,5 +83,5 @@ TEST(HcpLatticeModuli, OnlyTheShearModulusRelaxes) {
   }
 }
 
-}  // namespace
+}  // namespace test_hcp_lattice_moduli
 }  // namespace veridem::reference::testing

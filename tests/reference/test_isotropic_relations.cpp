@@ -13,7 +13,7 @@
 #include <vector>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_isotropic_relations {
 
 Tensor2<Real> random_symmetric(std::mt19937_64& rng, const Real& isotropic_part, const Real& deviatoric_size) {
   std::normal_distribution<double> gauss;
@@ -199,5 +199,5 @@ TEST(GoncuRelations, FitRejectsTooFewSamples) {
   EXPECT_THROW(fit_goncu_pressure(two), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace test_isotropic_relations
 }  // namespace veridem::reference::testing

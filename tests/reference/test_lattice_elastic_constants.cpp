@@ -14,7 +14,7 @@
 #include <vector>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_lattice_elastic_constants {
 
 const Real kRadius("0.5e-3"), kSpring("1e8");
 
@@ -196,5 +196,5 @@ TEST(LatticeElasticConstants, DoubleAndFloat128Agree) {
   EXPECT_TRUE(near(Real(q.K), ref.K, tol_q));
 }
 
-}  // namespace
+}  // namespace test_lattice_elastic_constants
 }  // namespace veridem::reference::testing

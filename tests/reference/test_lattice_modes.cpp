@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_lattice_modes {
 
 // Zero within 1e-20 k: the trigonometric eigenvalue formula loses up to
 // about sqrt(eps) ~ 1e-25 on (near-)degenerate triples; the unstable
@@ -45,5 +45,5 @@ TEST(LatticeModes, UnloadedBondsTurnTheUnstableModesFloppy) {
   EXPECT_EQ(fcc.zero, 0);
 }
 
-}  // namespace
+}  // namespace test_lattice_modes
 }  // namespace veridem::reference::testing

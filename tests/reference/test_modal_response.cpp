@@ -13,7 +13,7 @@
 #include <vector>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_modal_response {
 
 using detail::factor_characteristic_cubic;
 using detail::FactoredCubic;
@@ -182,5 +182,5 @@ TEST(ScalarResponse, PairBasisSeriesMatchesClosedForms) {
   EXPECT_TRUE(near_rel(c, exp(-Real("1e9")) / 2, 16 * kEps));
 }
 
-}  // namespace
+}  // namespace test_modal_response
 }  // namespace veridem::reference::testing

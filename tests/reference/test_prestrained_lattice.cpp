@@ -16,7 +16,7 @@
 #include <cstdio>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_prestrained_lattice {
 
 const Real kRadius("1e-3"), kSpring("1e8");
 constexpr CubicLattice lattices[] = {CubicLattice::fcc, CubicLattice::simple_cubic, CubicLattice::bcc};
@@ -155,5 +155,5 @@ TEST(PrestrainedLattice, CrossModuliObeyTheWorkConjugacyIdentity) {
     }
 }
 
-}  // namespace
+}  // namespace test_prestrained_lattice
 }  // namespace veridem::reference::testing

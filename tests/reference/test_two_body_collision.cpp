@@ -20,7 +20,7 @@
 #include <vector>
 
 namespace veridem::reference::testing {
-namespace {
+namespace test_two_body_collision {
 
 const Real kK(100000000), kRho(2000);
 const Real kSmall("0.5e-3"), kLarge("1.5e-3");
@@ -404,5 +404,5 @@ TEST(TwoBodyCollision, RejectsInvalidAndUnreachableSetups) {
   EXPECT_THROW(collide(s), std::domain_error);
 }
 
-}  // namespace
+}  // namespace test_two_body_collision
 }  // namespace veridem::reference::testing

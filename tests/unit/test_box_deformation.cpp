@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 namespace veridem {
-namespace {
+namespace test_box_deformation {
 
 using SpringOnly = SpringModel;
 
@@ -63,5 +63,5 @@ TEST(BoxDeformation, OverlapRateIncludesTheAffineFlow) {
   EXPECT_NEAR(measured, predicted, rate * dt * std::abs(predicted) + 1e-16 / dt);
 }
 
-}  // namespace
+}  // namespace test_box_deformation
 }  // namespace veridem

@@ -10,7 +10,7 @@
 #include <fstream>
 
 namespace veridem {
-namespace {
+namespace test_exact_storage {
 
 template <class T> class ExactStorage : public ::testing::Test {};
 TYPED_TEST_SUITE(ExactStorage, testing::AllPrecisions, testing::PrecisionName);
@@ -89,5 +89,5 @@ TEST(OutputFile, AnUncommittedFileLeavesNothingAndDamagesNothing) {
   std::remove(path.c_str());
 }
 
-}  // namespace
+}  // namespace test_exact_storage
 }  // namespace veridem

@@ -14,7 +14,7 @@
 #include <cstdio>
 
 namespace veridem {
-namespace {
+namespace test_golden_start {
 
 struct TempFile {
   explicit TempFile(const std::string& name) : path(::testing::TempDir() + "golden_start_" + name) {}
@@ -167,5 +167,5 @@ TEST(GoldenStart, SceneErrorsNameTheKey) {
             "s.toml:3:9: unknown key 'cases' in [start]; did you mean 'case'?");
 }
 
-}  // namespace
+}  // namespace test_golden_start
 }  // namespace veridem

@@ -32,7 +32,7 @@
 #include <string>
 
 namespace veridem {
-namespace {
+namespace test_initial_state {
 
 std::string scene_text(int count, const std::string& mean, const std::string& w, const std::string& time_step) {
   return "seed = 20261216\n[particles]\ncount = " + std::to_string(count) +
@@ -126,5 +126,5 @@ TEST(SceneTimeStep, OfAnExplicitListUsesTheLightestSphere) {
   EXPECT_LE(abs(reference::Real(dt) * 50 / t_c - 1), 16 * reference::Real(eps<double>()));
 }
 
-}  // namespace
+}  // namespace test_initial_state
 }  // namespace veridem

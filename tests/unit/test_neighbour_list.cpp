@@ -24,7 +24,7 @@
 #include <vector>
 
 namespace veridem {
-namespace {
+namespace test_neighbour_list {
 
 using Paper = PaperModel;
 
@@ -207,5 +207,5 @@ TEST(SkinCriterion, ACrossingOfThePeriodicBoundaryIsNotADisplacement) {
   EXPECT_FALSE(p.cells.still_valid(p.s));
 }
 
-}  // namespace
+}  // namespace test_neighbour_list
 }  // namespace veridem

@@ -12,7 +12,7 @@
 #include <tuple>
 
 namespace veridem {
-namespace {
+namespace test_partition {
 
 template <class T> using PairList = std::vector<std::tuple<std::size_t, std::size_t, T, T, T>>;
 
@@ -56,5 +56,5 @@ TEST(CellList, RefusesABoxTooSmallForUniqueMinimumImages) {
   EXPECT_THROW(cells.build(s, 500e-6), std::runtime_error);
 }
 
-}  // namespace
+}  // namespace test_partition
 }  // namespace veridem

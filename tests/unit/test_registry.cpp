@@ -7,7 +7,7 @@
 #include <type_traits>
 
 namespace veridem {
-namespace {
+namespace test_registry {
 
 template <class M> struct Traits;
 template <class End, class... E, class... B> struct Traits<Model<ContactLaw<End, E...>, B...>> {
@@ -69,5 +69,5 @@ TEST(Registry, EveryListedEffectIsASceneName) {
     EXPECT_NE(std::find(effect_names.begin(), effect_names.end(), name), effect_names.end()) << name;
 }
 
-}  // namespace
+}  // namespace test_registry
 }  // namespace veridem

@@ -7,7 +7,7 @@
 #include <string>
 
 namespace veridem {
-namespace {
+namespace test_scene_errors {
 
 const std::string good = R"(seed = 3
 precision = "double"
@@ -115,5 +115,5 @@ TEST(Scene, ReadsTheIntegratorScheme) {
   EXPECT_EQ(parse_scene(good + "[integrator]\nscheme = \"velocity_verlet\"\n", "s.toml").scheme, Scheme::velocity_verlet);
 }
 
-}  // namespace
+}  // namespace test_scene_errors
 }  // namespace veridem

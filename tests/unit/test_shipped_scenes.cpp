@@ -7,7 +7,7 @@
 #include <filesystem>
 
 namespace veridem {
-namespace {
+namespace test_shipped_scenes {
 
 TEST(ShippedScenes, AllLoad) {
   std::size_t count = 0;
@@ -20,5 +20,5 @@ TEST(ShippedScenes, AllLoad) {
   EXPECT_GE(count, 10u);
 }
 
-}  // namespace
+}  // namespace test_shipped_scenes
 }  // namespace veridem

@@ -12,7 +12,7 @@
 #include <vector>
 
 namespace veridem {
-namespace {
+namespace test_snapshot_fields {
 
 struct Row {
   std::string name, units;
@@ -46,5 +46,5 @@ TEST(SnapshotFields, EveryFieldHasAUniqueName) {
   EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end());
 }
 
-}  // namespace
+}  // namespace test_snapshot_fields
 }  // namespace veridem

@@ -11,7 +11,7 @@
 #include <string>
 
 namespace veridem {
-namespace {
+namespace test_stage_checks {
 
 std::string scene_text(int sample_every, int check_every) {
   return R"(seed = 4
@@ -76,5 +76,5 @@ TEST(RelaxStage, ChecksAtItsOwnInterval) {
   EXPECT_LE(fine.steps, coarse.steps) << "checking more often never stops later";
 }
 
-}  // namespace
+}  // namespace test_stage_checks
 }  // namespace veridem

@@ -11,7 +11,7 @@
 #include <fstream>
 
 namespace veridem {
-namespace {
+namespace test_state_reader {
 
 // A file name in the test folder, removed when the test ends.
 struct TempFile {
@@ -284,5 +284,5 @@ TEST(StateReaderErrors, AWrongShapeIsNamed) {
   EXPECT_TRUE(contains(message, file.path + ": /stages/1_partial/state/mass has shape (1), expected (2)")) << message;
 }
 
-}  // namespace
+}  // namespace test_state_reader
 }  // namespace veridem

@@ -14,7 +14,7 @@
 #include <rapidcheck/gtest.h>
 
 namespace veridem {
-namespace {
+namespace test_tensor_invariants {
 
 template <class T> void check_equation_one() {
   const auto entries = *rc::gen::container<std::vector<int>>(6, rc::gen::inRange(-1000, 1001));
@@ -47,5 +47,5 @@ TEST(DeviatoricMagnitude, OfPureShearStrain) {
   EXPECT_EQ(deviatoric_magnitude(Mat3<double>(Mat3<double>::Identity() * 7)), 0.0);
 }
 
-}  // namespace
+}  // namespace test_tensor_invariants
 }  // namespace veridem
