@@ -113,9 +113,11 @@ class Resume(unittest.TestCase):
     def killed_and_resumed(self, scene, out, rng, every, most_kills=12):
         """Runs to the end, killing the run at a random moment after each new
         checkpoint (at most `most_kills` times, then it runs to its end);
-        returns the stages the kills fell in."""
+        returns the stages the kills fell in.  Sets self.killed_after_output
+        when the last signal landed after the run had written its output."""
         checkpoint = out[:-3] + ".checkpoint.h5"
         stages_killed = []
+        self.killed_after_output = False
         while True:
             resume = ["--resume"] if os.path.exists(checkpoint) else []
             before = checkpoint_label(checkpoint)
@@ -134,10 +136,17 @@ class Resume(unittest.TestCase):
             if run.wait() == 0:  # it finished before the signal
                 return stages_killed
             self.assertEqual(run.returncode, -signal.SIGKILL)
+            if os.path.exists(out):
+                # The run had done its work: it renames its output into place,
+                # then removes the checkpoint, then exits, and the signal fell
+                # after the rename (seen in CI, on a loaded machine, after the
+                # last checkpoint of the short final stage).  The output is
+                # whole, so it is compared like any other.
+                self.killed_after_output = True
+                return stages_killed
             label = checkpoint_label(checkpoint)
             self.assertIsNotNone(label, "a SIGKILL left no readable checkpoint")
             stages_killed.append(label.split()[1])
-            self.assertFalse(os.path.exists(out), "a killed run wrote its output")
 
     def check_resumes_bit_identical(self, precision, seed, every):
         scene = self.scene(precision)
@@ -147,7 +156,8 @@ class Resume(unittest.TestCase):
         out = os.path.join(self.dir, "resumed.h5")
         stages = self.killed_and_resumed(scene, out, random.Random(seed), every)
         self.assertGreaterEqual(len(stages), 2, f"only {len(stages)} kills: {stages}")
-        self.assertFalse(os.path.exists(out[:-3] + ".checkpoint.h5"), "the checkpoint outlived the finished run")
+        if not self.killed_after_output:  # else killed between writing the output and removing the checkpoint
+            self.assertFalse(os.path.exists(out[:-3] + ".checkpoint.h5"), "the checkpoint outlived the finished run")
         a, b = contents(whole), contents(out)
         self.assertEqual(sorted(a), sorted(b))
         differing = [k for k in a if a[k] != b[k]]
