@@ -7,10 +7,12 @@
 #include "veridem/contact/law_registry.hpp"
 #include "veridem/golden/golden_case.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace veridem::golden::collision {
@@ -45,6 +47,16 @@ LinearCase linear_case(const Spec& spec);
 // The model a linear spec selects (the spring, and the dashpot and
 // background it names), for with_model.
 ModelChoice linear_model(const Spec& spec);
+
+// Calls f.template operator()<M>() with the model of a linear spec.  specs()
+// name five of the registry's models (the spring alone, or with the dashpot
+// at either contact end, with or without the background), so only those are
+// compiled here (docs/building.md); another throws std::logic_error.
+template <class F> decltype(auto) with_linear_model(const Spec& spec, F&& f) {
+  using PaperForceEndModel = Model<ContactLaw<EndAtZeroForce, LinearSpring, NormalDashpot>, BackgroundDissipation>;
+  return with_model_among<SpringModel, SpringDashpotModel, SpringDashpotForceEndModel, PaperModel, PaperForceEndModel>(
+      linear_model(spec).index, std::forward<F>(f));
+}
 
 // What every linear case states about itself: comment (+ comment_suffix),
 // flags (trajectory_flag after the dt's; extra_flags last), state,

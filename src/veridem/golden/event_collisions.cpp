@@ -291,7 +291,7 @@ std::vector<Case> event_collision_cases(const Selection& selection) {
   std::vector<Case> cases;
   for (const Spec& s : specs())
     if (selection.wants(event_id(s)))
-      cases.push_back(with_model(linear_model(s).index, [&]<class M>() { return make_event_case<M>(s); }));
+      cases.push_back(with_linear_model(s, [&]<class M>() { return make_event_case<M>(s); }));
   return cases;
 }
 
