@@ -48,10 +48,10 @@ template <class F, class... Models, std::size_t... I>
 decltype(auto) call_model(std::size_t index, F&& f, TypeList<Models...>, std::index_sequence<I...>) {
   using Result = decltype(f.template operator()<std::tuple_element_t<0, std::tuple<Models...>>>());
   if constexpr (std::is_void_v<Result>) {
-    ((index == I ? (f.template operator()<Models>(), true) : false) || ...);
+    (void)((index == I ? (f.template operator()<Models>(), true) : false) || ...);
   } else {
     Result result{};
-    ((index == I ? (result = f.template operator()<Models>(), true) : false) || ...);
+    (void)((index == I ? (result = f.template operator()<Models>(), true) : false) || ...);
     return result;
   }
 }
