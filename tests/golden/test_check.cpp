@@ -17,7 +17,7 @@ using vg::test::Quantity;
 using vg::test::SyntheticCase;
 using vg::test::Values;
 
-namespace {
+namespace test_check {
 
 class Check : public ::testing::Test {
  protected:
@@ -50,7 +50,6 @@ Quantity scalar(const std::string& name, double g, double tolerance_abs, double 
   return quantity(name, {{g}, {}}, tolerance_abs, tolerance_rel);
 }
 
-}  // namespace
 
 TEST_F(Check, EqualValuesPass) {
   const vg::Report r = run({{"c", {scalar("e", 0.8, 0, 1e-3), quantity("stress", {{1, 2, 3, 4}, {2, 2}}, 1e-9, 0)}}},
@@ -265,3 +264,5 @@ TEST_F(Check, MalformedGoldenNamesFileAndObject) {
     EXPECT_NE(std::string(e.what()).find(golden_path() + ": /cases/c/expected/e attribute tolerance_abs"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace test_check
