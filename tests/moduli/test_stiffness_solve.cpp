@@ -109,9 +109,8 @@ TYPED_TEST(StiffnessSolveWide, RefinementAgreesWithTheFullPrecisionLdlt) {
 // is 1 +- 3e-8, and L_32^2 = a^2 / d_2 carries that error times a^2 = 1e8
 // into the third pivot: 1 +- 3, no longer reliably positive.  The double
 // factor is unusable and the solver must take the full-precision LDL^T.
-// (The refinement-stall branch of stiffness_solve.hpp is not reached by
-// these matrices: a factor that survives this is usually good enough to
-// refine.)  Its error: backward stable with |Delta H| <= (3n + 1) eps
+// (A factor that survives this is usually good enough to refine; the stall
+// branch has its own test below.)  Its error: backward stable with |Delta H| <= (3n + 1) eps
 // |L||D||L^T| = 10 eps H (all entries positive), so |u - u*|_inf <=
 // 10 eps_50 cond_inf(H) |u*|_inf ~ 5.3e-26 (eps_50 = 2^-167 ~ 5.3e-51), and
 // the 2-norm of 3 such components is below 1e-25.
@@ -128,6 +127,36 @@ TEST(StiffnessSolve, IllConditionedInDoubleFallsBackToFullPrecision) {
   EXPECT_EQ(solver.route(), SolveRoute::ldlt) << "double is too ill-conditioned for this matrix";
   const VectorOf<T> u = solver.solve(b);
   EXPECT_LE(double((u - exact).norm()), 1e-25);
+}
+
+// Refinement stalls: H = R diag(1, mu) R^T, R the rotation with cos = 3/5,
+// sin = 4/5, mu = 1.5e-16, so cond_2(H) = 1/mu = 6.7e15.  Its double Cholesky
+// passes both tests of the constructor: the pivots are p1 = c^2 + mu s^2 =
+// 0.36 and p2 = det/p1 = mu/p1 = 4.2e-16, a ratio p2/p1 = 1.2e-15 above
+// n eps_double = 4.4e-16.  But rounding H to double moves its small
+// eigenvalue by up to ~eps_double |H| ~ 1e-16, the size of mu itself, so each
+// refinement step multiplies the error by about |mu_double - mu| / mu_double
+// = O(1): the backward error does not halve, and the solver must give up the
+// double factor for the full-precision LDL^T (the route is `refined` before
+// the solve and `ldlt` after; nothing else changes it).  Found by scanning
+// mu: 1e-16 to 2e-16 stall, 6e-17 fails the pivot test, 3e-16 and above
+// refine to bin50.  Error of the LDL^T, as above: |L||D||L^T| = |H| (all
+// entries positive), so |Delta H|_inf <= 7 eps_50 |H|_inf = 4.2e-50, and with
+// |H^-1|_inf = 1.12 / mu = 7.5e15 the error is <= 3.1e-34 per component, plus
+// as much again for the round-off of b = H u*; bound 1e-33 in the 2-norm.
+TEST(StiffnessSolve, StalledRefinementFallsBackToFullPrecision) {
+  using T = bin50;
+  const T c = T(3) / 5, s = T(4) / 5, mu = from_decimal<T>("1.5e-16");
+  const T off = c * s * (1 - mu);
+  SparseMatrixOf<T> h(2, 2);
+  const std::vector<Eigen::Triplet<T>> entries{{0, 0, c * c + mu * s * s}, {1, 0, off}, {0, 1, off}, {1, 1, s * s + mu * c * c}};
+  h.setFromTriplets(entries.begin(), entries.end());
+  const VectorOf<T> exact = VectorOf<T>::Ones(2);
+  StiffnessSolver<T> solver(h);
+  ASSERT_EQ(solver.route(), SolveRoute::refined) << "the double factor should pass the definiteness and pivot tests";
+  const VectorOf<T> u = solver.solve(h * exact);
+  EXPECT_EQ(solver.route(), SolveRoute::ldlt) << "refinement should have stalled";
+  EXPECT_LE(double((u - exact).norm()), 1e-33);
 }
 
 // A matrix singular in double but not in bin50 (H_22 - 1 = 1e-30 is lost in
