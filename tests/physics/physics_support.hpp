@@ -26,6 +26,7 @@
 // 2 pi / omega_bound of that bound.
 #pragma once
 
+#include "support/packing.hpp"
 #include "support/random_system.hpp"
 #include "veridem/contact/effects/background_dissipation.hpp"
 #include "veridem/contact/effects/linear_spring.hpp"
@@ -65,9 +66,8 @@ template <class M, class T> typename M::template Params<T> params(const T& k, co
   return make_params<M>(k, gamma, gamma_b);
 }
 
-// The paper's model: its parameters (k = 1e8 kg/s^2, gamma = 1 kg/s,
-// gamma_b = 0.1 kg/s) and the same as scene text, for counterexample logs.
-template <class T> typename Paper::template Params<T> paper() { return params<Paper>(stiffness<T>(), T(1), T(1) / 10); }
+// The paper's effects as scene text, for counterexample logs (its
+// parameters in T: testing::paper_params, support/packing.hpp).
 inline constexpr const char* paper_effects =
     "linear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\nbackground_dissipation = { gamma_b = 0.1 }\n";
 

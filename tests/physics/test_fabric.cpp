@@ -53,7 +53,7 @@ rc::Gen<testing::SystemRecipe> dense_recipes(int max_particles) {
 template <class T> void check_fabric_trace(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
   testing::classify_contacts(s);
-  const Simulation<M, T> sim(s, paper<T>(), T(1) / 1000000000);  // never stepped: the observables of s
+  const Simulation<M, T> sim(s, testing::paper_params<T>(), T(1) / 1000000000);  // never stepped: the observables of s
   const ContactSums<T> sums = contact_sums<M>(sim.system(), sim.cells(), sim.params());
   const Snapshot<T> snap = snapshot(sim);
   const auto pairs = all_contacts(s);
@@ -98,7 +98,7 @@ RC_GTEST_PROP(Fabric, TraceIsVolumeWeightedContactCountInFloat128, ()) {
 template <class T> void check_rattlers(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
   testing::classify_contacts(s);
-  const Simulation<M, T> sim(s, paper<T>(), T(1) / 1000000000);
+  const Simulation<M, T> sim(s, testing::paper_params<T>(), T(1) / 1000000000);
   const NonRattlers<T> engine = remove_rattlers<M>(sim.system(), sim.cells(), sim.params());
   const Snapshot<T> snap = snapshot(sim);
   const auto pairs = all_contacts(s);

@@ -39,7 +39,7 @@ template <class T> T paper_gamma() { return T(1); }
 template <class T> ContactSums<T> sums_of(const System<T>& s) {
   CellList<T> cells;
   cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
-  return contact_sums<M>(s, cells, paper<T>());
+  return contact_sums<M>(s, cells, testing::paper_params<T>());
 }
 
 template <class T> struct Tolerance {
@@ -56,7 +56,7 @@ template <class T> Tolerance<T> tolerance_for(const System<T>& s, const T& D) {
   T stress = 0, stress_abs = 0, fabric = 0, fabric_abs = 0, energy = 0, energy_abs = 0;
   std::size_t contacts = 0;
   const auto& q = s.particles;
-  for_each_contact<M>(s, cells, paper<T>(), [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
+  for_each_contact<M>(s, cells, testing::paper_params<T>(), [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
                                                const T& f) {
     using std::sqrt;
     const T rho = g.distance, radius_sum = q.radius[i] + q.radius[j];
@@ -215,7 +215,7 @@ template <class T> void check_relabelling(const testing::SystemRecipe& recipe, s
   T stress_abs = 0, fabric_abs = 0;
   CellList<T> cells;
   cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
-  for_each_contact<M>(s, cells, paper<T>(), [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
+  for_each_contact<M>(s, cells, testing::paper_params<T>(), [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
                                                const T& f) {
     stress_abs += abs(f) * g.distance;
     fabric_abs += sphere_volume(s.particles.radius[i]) + sphere_volume(s.particles.radius[j]);
