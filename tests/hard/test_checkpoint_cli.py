@@ -113,11 +113,10 @@ class Resume(unittest.TestCase):
     def killed_and_resumed(self, scene, out, rng, every, most_kills=12):
         """Runs to the end, killing the run at a random moment after each new
         checkpoint (at most `most_kills` times, then it runs to its end);
-        returns the stages the kills fell in.  Sets self.killed_after_output
-        when the last signal landed after the run had written its output."""
+        returns the stages the kills fell in, and whether the last signal
+        landed after the run had written its output."""
         checkpoint = out[:-3] + ".checkpoint.h5"
         stages_killed = []
-        self.killed_after_output = False
         while True:
             resume = ["--resume"] if os.path.exists(checkpoint) else []
             before = checkpoint_label(checkpoint)
@@ -129,12 +128,12 @@ class Resume(unittest.TestCase):
                 time.sleep(0.02)
             if len(stages_killed) == most_kills or run.poll() is not None:  # let it finish
                 self.assertEqual(run.wait(), 0)
-                return stages_killed
+                return stages_killed, False
             time.sleep(rng.uniform(0, 0.15))  # sometimes while the next checkpoint is written
             if run.poll() is None:
                 run.send_signal(signal.SIGKILL)
             if run.wait() == 0:  # it finished before the signal
-                return stages_killed
+                return stages_killed, False
             self.assertEqual(run.returncode, -signal.SIGKILL)
             if os.path.exists(out):
                 # The run had done its work: it renames its output into place,
@@ -142,8 +141,7 @@ class Resume(unittest.TestCase):
                 # after the rename (seen in CI, on a loaded machine, after the
                 # last checkpoint of the short final stage).  The output is
                 # whole, so it is compared like any other.
-                self.killed_after_output = True
-                return stages_killed
+                return stages_killed, True
             label = checkpoint_label(checkpoint)
             self.assertIsNotNone(label, "a SIGKILL left no readable checkpoint")
             stages_killed.append(label.split()[1])
@@ -154,9 +152,9 @@ class Resume(unittest.TestCase):
         done = self.run_veridem(scene, "-o", whole, "--checkpoint-every", "0")
         self.assertEqual(done.returncode, 0, done.stderr)
         out = os.path.join(self.dir, "resumed.h5")
-        stages = self.killed_and_resumed(scene, out, random.Random(seed), every)
+        stages, killed_after_output = self.killed_and_resumed(scene, out, random.Random(seed), every)
         self.assertGreaterEqual(len(stages), 2, f"only {len(stages)} kills: {stages}")
-        if not self.killed_after_output:  # else killed between writing the output and removing the checkpoint
+        if not killed_after_output:  # else killed between writing the output and removing the checkpoint
             self.assertFalse(os.path.exists(out[:-3] + ".checkpoint.h5"), "the checkpoint outlived the finished run")
         a, b = contents(whole), contents(out)
         self.assertEqual(sorted(a), sorted(b))
