@@ -110,8 +110,8 @@ TYPED_TEST(StiffnessSolveWide, RefinementAgreesWithTheFullPrecisionLdlt) {
 // into the third pivot: 1 +- 3, no longer reliably positive.  The double
 // factor is unusable and the solver must take the full-precision LDL^T.
 // (A factor that survives this is usually good enough to refine; the stall
-// branch has its own test below.)  Its error: backward stable with |Delta H| <= (3n + 1) eps
-// |L||D||L^T| = 10 eps H (all entries positive), so |u - u*|_inf <=
+// branch has its own test below.)  Its error: backward stable with
+// |Delta H| <= (3n + 1) eps |L||D||L^T| = 10 eps H (all entries positive), so |u - u*|_inf <=
 // 10 eps_50 cond_inf(H) |u*|_inf ~ 5.3e-26 (eps_50 = 2^-167 ~ 5.3e-51), and
 // the 2-norm of 3 such components is below 1e-25.
 TEST(StiffnessSolve, IllConditionedInDoubleFallsBackToFullPrecision) {
