@@ -426,6 +426,34 @@ class CollideJson(unittest.TestCase):
             self.assertGreaterEqual(out["steps"] * x["dt"], t_end - slack, label)
             self.assertLessEqual(out["steps"] * x["dt"], t_end + x["dt"] + slack, label)
 
+    def test_separation_follows_the_free_flight_in_background_drag(self):
+        """e_separation after a force end, with background drag: a closed form.
+
+        At the force end k delta + gamma u = 0, so the spheres are still
+        delta_e = gamma |u_e| / k apart in overlap, and fly apart with no
+        contact force. For equal masses in the zero-momentum frame each sphere
+        decays as exp(-a t), a = gamma_b / m, so u does too, and delta reaches
+        0 when |u_e| (1 - exp(-a tau)) / a = delta_e: the velocity left is
+        u_e (1 - a gamma / k), whatever u_e, so
+            e_separation / e = 1 - gamma_b gamma / (m k)   (= 1 - 9.5e-4 here).
+        Without drag the two are equal and a swap of e and e_separation in the
+        JSON could not show; here it moves the ratio by 1.9e-3.
+        Tolerance: the force's zero is located by linear interpolation of u
+        over a step where the force's slope is continuous, error at most
+        (omega0 dt)^2 / 8 of |u_e|, and in that step the clamped kick drops at
+        most a half-step of the force's growth, (omega0 dt)^2 / 2; both below
+        (omega0 dt)^2 (4e-7 at N = 5000; measured 2.9e-8). The free flight's
+        own integration error, O((a dt)^2), is 1e-11.
+        """
+        for r, v0 in (("0.5e-3", "1"), ("0.5e-3", "3"), ("1.5e-3", "1")):
+            out = json.loads(veridem("collide", "--r1", r, "--r2", r, "--gamma-b", str(GAMMA_B), "--end", "force",
+                                     "--v0", v0, "--json").stdout)
+            m = sphere_mass(float(r), RHO)
+            w0 = math.sqrt(K / (m / 2))
+            expected = 1 - GAMMA_B * GAMMA / (m * K)
+            self.assertLessEqual(abs(out["e_separation"] / out["e"] - expected), (w0 * out["dt"]) ** 2,
+                                 f"r = {r}, v0 = {v0}: e = {out['e']}, e_separation = {out['e_separation']}")
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)
