@@ -46,6 +46,35 @@ sample_every = 200
 """
 
 
+# Jammed after each of its two compressions (40 spheres to 0.72, then 0.75).
+TWO_COMPRESSIONS_SCENE = """seed = 5
+[particles]
+count = 40
+density = 2000
+radius = { distribution = "uniform", mean = 1e-3, width_ratio = 3 }
+[box]
+volume_fraction = 0.3
+[effects]
+linear_spring = { k = 1e8 }
+normal_dashpot = { gamma = 1 }
+background_dissipation = { gamma_b = 0.1 }
+[time_step]
+tc_divisor = 50
+[[stages]]
+type = "randomise"
+speed = 1
+duration = 1e-7
+[[stages]]
+type = "compress"
+volume_fraction = 0.72
+strain_rate = 40000
+[[stages]]
+type = "compress"
+volume_fraction = 0.75
+strain_rate = 40000
+"""
+
+
 def veridem(*args, check=True):
     result = subprocess.run([VERIDEM, *args], capture_output=True, text=True)
     if check and result.returncode != 0:
@@ -278,6 +307,23 @@ class Moduli(unittest.TestCase):
         r = veridem("moduli", check=False)
         self.assertEqual(r.returncode, 2)
         self.assertIn("give either a state file or --lattice", r.stderr)
+
+    def test_a_run_file_is_measured_at_its_last_stage_by_default(self):
+        # Two compressions, so the two saved states differ (the second has
+        # more contacts); without --stage the measurement is the last one's.
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "s.toml")
+            with open(path, "w") as f:
+                f.write(TWO_COMPRESSIONS_SCENE)
+            out = os.path.join(d, "run.h5")
+            veridem("run", path, "-o", out, "-q")
+            measured = {stage: json.loads(veridem("moduli", out, *stage_args, "--route", "hessian", "--json").stdout)
+                        for stage, stage_args in (("default", ()), ("2_compress", ("--stage", "2_compress")),
+                                                  ("3_compress", ("--stage", "3_compress")))}
+        self.assertTrue(measured["default"]["source"].endswith(", stage 3_compress"), measured["default"]["source"])
+        self.assertNotEqual(measured["2_compress"]["contacts"], measured["3_compress"]["contacts"])
+        for key in ("B", "A1", "A2", "G", "contacts"):
+            self.assertEqual(measured["default"][key], measured["3_compress"][key], key)
 
 
 if __name__ == "__main__":
