@@ -46,7 +46,8 @@ sample_every = 200
 """
 
 
-# Jammed after each of its two compressions (40 spheres to 0.72, then 0.75).
+# Jammed after each of its two compressions (40 spheres to 0.72, then 0.75),
+# then relaxed to equilibrium (a positive definite stiffness matrix).
 TWO_COMPRESSIONS_SCENE = """seed = 5
 [particles]
 count = 40
@@ -72,6 +73,10 @@ strain_rate = 40000
 type = "compress"
 volume_fraction = 0.75
 strain_rate = 40000
+[[stages]]
+type = "relax"
+max_duration = 1e-3
+unbalanced_force = 1e-6
 """
 
 
@@ -308,9 +313,9 @@ class Moduli(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("give either a state file or --lattice", r.stderr)
 
-    def test_a_run_file_is_measured_at_its_last_stage_by_default(self):
-        # Two compressions, so the two saved states differ (the second has
-        # more contacts); without --stage the measurement is the last one's.
+    def test_a_run_file_is_measured_at_its_last_stage_by_default_with_the_chosen_solver(self):
+        # The saved states differ (the relaxed one has more contacts); without
+        # --stage the measurement is the last one's.
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "s.toml")
             with open(path, "w") as f:
@@ -318,12 +323,16 @@ class Moduli(unittest.TestCase):
             out = os.path.join(d, "run.h5")
             veridem("run", path, "-o", out, "-q")
             measured = {stage: json.loads(veridem("moduli", out, *stage_args, "--route", "hessian", "--json").stdout)
-                        for stage, stage_args in (("default", ()), ("2_compress", ("--stage", "2_compress")),
-                                                  ("3_compress", ("--stage", "3_compress")))}
-        self.assertTrue(measured["default"]["source"].endswith(", stage 3_compress"), measured["default"]["source"])
-        self.assertNotEqual(measured["2_compress"]["contacts"], measured["3_compress"]["contacts"])
+                        for stage, stage_args in (("default", ()), ("3_compress", ("--stage", "3_compress")),
+                                                  ("4_relax", ("--stage", "4_relax")), ("ldlt", ("--ldlt",)))}
+        # --ldlt reaches the solve: the report names the solver that ran
+        # (CHOLMOD by default, for a relaxed, positive definite network).
+        self.assertEqual(measured["default"]["solver"], "cholmod")
+        self.assertEqual(measured["ldlt"]["solver"], "ldlt")
+        self.assertTrue(measured["default"]["source"].endswith(", stage 4_relax"), measured["default"]["source"])
+        self.assertNotEqual(measured["3_compress"]["contacts"], measured["4_relax"]["contacts"])
         for key in ("B", "A1", "A2", "G", "contacts"):
-            self.assertEqual(measured["default"][key], measured["3_compress"][key], key)
+            self.assertEqual(measured["default"][key], measured["4_relax"][key], key)
 
 
 if __name__ == "__main__":
