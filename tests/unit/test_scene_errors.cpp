@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <fstream>
+#include <map>
+#include <regex>
 #include <string>
 
 namespace veridem {
@@ -27,6 +30,29 @@ type = "randomise"
 speed = 1
 duration = 1e-6
 )";
+
+// Two listed spheres of radii 0.5 mm and 5 mm with a given dt [s].
+std::string listed_pair_with_dt(const std::string& seconds) {
+  return R"(seed = 3
+[particles]
+density = 2000
+[[particles.list]]
+position = [0, 0, 0]
+radius = 0.5e-3
+[[particles.list]]
+position = [0.01, 0, 0]
+radius = 5e-3
+[box]
+edges = [0.03, 0.03, 0.03]
+[time_step]
+seconds = )" + seconds + R"(
+[effects]
+linear_spring = { k = 1e8 }
+[[stages]]
+type = "run"
+duration = 1e-5
+)";
+}
 
 std::string replaced(const std::string& from, const std::string& to) {
   std::string s = good;
@@ -82,6 +108,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"float seed beyond int64 (was undefined behaviour, fuzz_scene)", replaced("seed = 3", "seed = 1.1e124"),
                  "s.toml:1:8: 'seed' must be a non-negative integer"},
         BadScene{"float count", replaced("count = 20", "count = 20.0"), "'count' must be an integer >= 2"},
+        BadScene{"one particle", replaced("count = 20", "count = 1"), "s.toml:4:9: 'count' must be an integer >= 2"},
+        BadScene{"zero probe relaxation time", good + "[probes]\nmax_duration = 0\n", "s.toml:19:16: 'max_duration' = 0 is not physical: must be > 0"},
+        BadScene{"negative probe criterion", good + "[probes]\nunbalanced_force = -1e-9\n", "s.toml:19:20: 'unbalanced_force' = -1e-9 is not physical: must be > 0"},
+        // dt = 1e-6 s is stable for the pair of 5 mm spheres (2/omega0 = 4.6e-6 s)
+        // but not for the 0.5 mm pair (1.4e-7 s): the check must use the smallest.
+        BadScene{"listed spheres, dt unstable for the smallest pair", listed_pair_with_dt("1e-6"),
+                 "s.toml:14:11: the time step 1e-06 s exceeds the stability limit 2/omega0 = 1.44"},
         BadScene{"number underflowing a double (was an escaping std::out_of_range, fuzz_scene in CI)",
                  replaced("gamma = 1", "gamma = 1e-4003"), "is outside the range of a double"},
         BadScene{"number overflowing a double", replaced("k = 1e8", "k = 1e400"), "s.toml:10:"},
@@ -106,6 +139,38 @@ TEST(Scene, KeepsTheExactDecimalText) {
   // A quad run reads 0.1 from the text, not from the double nearest to it.
   EXPECT_NE(s.effect("normal_dashpot")->parameters.at("gamma").as<float128>(), float128(0.1));
   EXPECT_EQ(s.effect("normal_dashpot")->parameters.at("gamma").as<float128>(), float128(1) / 10);
+}
+
+// The boundary cases the checks above must not refuse: a monodisperse packing
+// (w = 1: r_min = r_max = <r>) and a listed pair whose dt is just stable.
+TEST(Scene, AcceptsTheBoundaryCases) {
+  const Scene mono = parse_scene(replaced("width_ratio = 3", "width_ratio = 1"), "s.toml");
+  EXPECT_EQ(mono.particles.radius->r_min<double>(), 1e-3);
+  EXPECT_NO_THROW(parse_scene(listed_pair_with_dt("1e-7"), "s.toml"));
+}
+
+// The [probes] defaults are the ones docs/scenes.md gives: each documented
+// line "key = ... (default X" against the value a scene without [probes] has.
+TEST(Scene, ProbeDefaultsAreTheDocumentedOnes) {
+  std::ifstream in(VERIDEM_SOURCE_DIR "/docs/scenes.md");
+  ASSERT_TRUE(in) << "docs/scenes.md";
+  const std::regex line(R"(^(amplitude|unbalanced_force|max_duration) = .*\(default ([-+.0-9e]+)[;)])");
+  std::map<std::string, std::string> documented;
+  bool in_probes = false;
+  for (std::string text; std::getline(in, text);) {
+    if (text.rfind("[", 0) == 0) in_probes = text.rfind("[probes]", 0) == 0;
+    std::smatch m;
+    if (in_probes && std::regex_search(text, m, line)) documented[m[1]] = m[2];
+  }
+  const ProbeSpec probes = parse_scene(good, "s.toml").probes;
+  const std::map<std::string, std::string> in_code{{"amplitude", probes.amplitude.decimal},
+                                                   {"unbalanced_force", probes.unbalanced_force.decimal},
+                                                   {"max_duration", probes.max_duration.decimal}};
+  EXPECT_EQ(documented, in_code);
+  for (const auto& [key, decimal] : in_code) {
+    const Number& n = key == "amplitude" ? probes.amplitude : key == "unbalanced_force" ? probes.unbalanced_force : probes.max_duration;
+    EXPECT_EQ(n.value, std::stod(decimal)) << key << ": the double and the decimal text of the default differ";
+  }
 }
 
 // [integrator] scheme selects the scheme; without it, velocity Verlet.
