@@ -13,7 +13,8 @@
 namespace veridem {
 namespace test_stage_checks {
 
-std::string scene_text(int sample_every, int check_every) {
+// `criterion` is the relax stage's criterion line(s).
+std::string scene_text(int sample_every, int check_every, const std::string& criterion = "unbalanced_force = 1e-3\n") {
   return R"(seed = 4
 [particles]
 count = 40
@@ -37,15 +38,14 @@ volume_fraction = 0.7
 strain_rate = 2000
 [[stages]]
 type = "relax"
-unbalanced_force = 1e-3
-max_duration = 1e-3
+)" + criterion + R"(max_duration = 1e-3
 check_every = )" + std::to_string(check_every) + "\n[output]\nsample_every = " + std::to_string(sample_every) + "\n";
 }
 
-RunSummary run(int sample_every, int check_every) {
+RunSummary run(int sample_every, int check_every, const std::string& criterion = "unbalanced_force = 1e-3\n") {
   RunOptions quiet;
   quiet.progress = false;
-  return run_scene(parse_scene(scene_text(sample_every, check_every), "check.toml"), quiet);
+  return run_scene(parse_scene(scene_text(sample_every, check_every, criterion), "check.toml"), quiet);
 }
 
 TEST(RelaxStage, SamplingDoesNotChangeWhereItStops) {
@@ -74,6 +74,19 @@ TEST(RelaxStage, ChecksAtItsOwnInterval) {
   // the first multiple of c at or after s (if it still holds there), so the
   // finer check stops no later than the coarser one.
   EXPECT_LE(fine.steps, coarse.steps) << "checking more often never stops later";
+}
+
+// Without a criterion the stage stops at E_kin <= 1e-8 E_el, the default of
+// docs/scenes.md: the same stop, bit for bit, as with the key written out, and
+// the state there meets it.
+TEST(RelaxStage, WithoutACriterionStopsAtTheDocumentedKineticRatio) {
+  const StageSummary by_default = run(1000, 10, "").stages.back();
+  const StageSummary written = run(1000, 10, "kinetic_to_elastic = 1e-8\n").stages.back();
+  ASSERT_NE(written.outcome.find("relaxed"), std::string::npos) << written.outcome;
+  EXPECT_EQ(by_default.outcome, written.outcome);
+  EXPECT_EQ(by_default.steps, written.steps);
+  EXPECT_EQ(by_default.last.kinetic_energy, written.last.kinetic_energy);
+  EXPECT_LE(written.last.kinetic_energy, 1e-8 * written.last.elastic_energy);
 }
 
 }  // namespace test_stage_checks
