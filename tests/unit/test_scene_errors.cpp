@@ -114,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(
         // dt = 1e-6 s is stable for the pair of 5 mm spheres (2/omega0 = 4.6e-6 s)
         // but not for the 0.5 mm pair (1.4e-7 s): the check must use the smallest.
         BadScene{"listed spheres, dt unstable for the smallest pair", listed_pair_with_dt("1e-6"),
-                 "s.toml:14:11: the time step 1e-06 s exceeds the stability limit 2/omega0 = 1.44"},
+                 "s.toml:13:11: the time step 1e-06 s exceeds the stability limit 2/omega0 = 1.4472e-07 s of the stiffest pair (two spheres of radius 0.0005 m)"},
         BadScene{"number underflowing a double (was an escaping std::out_of_range, fuzz_scene in CI)",
                  replaced("gamma = 1", "gamma = 1e-4003"), "is outside the range of a double"},
         BadScene{"number overflowing a double", replaced("k = 1e8", "k = 1e400"), "s.toml:10:"},
