@@ -204,6 +204,9 @@ class RunColumns(unittest.TestCase):
             steps = int(g.attrs["steps"][0])
             t = np.array(g["series/time"])
             self.assertLessEqual(abs((t[-1] - t[0]) - steps * dt), (steps + 24) * U * t[-1] + 24 * U * steps * dt, name)
+        # A stage given a duration takes the fewest whole steps that cover it
+        # (the randomise stage: 1e-7 s is 21.94 steps of dt, so 22).
+        self.assertEqual(int(self.file["stages/1_randomise"].attrs["steps"][0]), math.ceil(1e-7 / dt))
 
     def test_k_star_is_k_over_the_nominal_mean_diameter(self):
         # k* = k / (2 <r>) with the distribution's mean (docs/model.md), one rounding.
