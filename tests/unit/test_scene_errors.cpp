@@ -163,14 +163,14 @@ TEST(Scene, ProbeDefaultsAreTheDocumentedOnes) {
     if (in_probes && std::regex_search(text, m, line)) documented[m[1]] = m[2];
   }
   const ProbeSpec probes = parse_scene(good, "s.toml").probes;
-  const std::map<std::string, std::string> in_code{{"amplitude", probes.amplitude.decimal},
-                                                   {"unbalanced_force", probes.unbalanced_force.decimal},
-                                                   {"max_duration", probes.max_duration.decimal}};
-  EXPECT_EQ(documented, in_code);
-  for (const auto& [key, decimal] : in_code) {
-    const Number& n = key == "amplitude" ? probes.amplitude : key == "unbalanced_force" ? probes.unbalanced_force : probes.max_duration;
-    EXPECT_EQ(n.value, std::stod(decimal)) << key << ": the double and the decimal text of the default differ";
+  const std::map<std::string, const Number*> defaults{
+      {"amplitude", &probes.amplitude}, {"unbalanced_force", &probes.unbalanced_force}, {"max_duration", &probes.max_duration}};
+  std::map<std::string, std::string> in_code;
+  for (const auto& [key, n] : defaults) {
+    in_code[key] = n->decimal;
+    EXPECT_EQ(n->value, std::stod(n->decimal)) << key << ": the double and the decimal text of the default differ";
   }
+  EXPECT_EQ(documented, in_code);
 }
 
 // [integrator] scheme selects the scheme; without it, velocity Verlet.

@@ -13,8 +13,10 @@
 namespace veridem {
 namespace test_stage_checks {
 
-// `criterion` is the relax stage's criterion line(s).
-std::string scene_text(int sample_every, int check_every, const std::string& criterion = "unbalanced_force = 1e-3\n") {
+// The relax stage's criterion line(s), unless a test gives its own.
+const std::string by_force_balance = "unbalanced_force = 1e-3\n";
+
+std::string scene_text(int sample_every, int check_every, const std::string& criterion = by_force_balance) {
   return R"(seed = 4
 [particles]
 count = 40
@@ -42,7 +44,7 @@ type = "relax"
 check_every = )" + std::to_string(check_every) + "\n[output]\nsample_every = " + std::to_string(sample_every) + "\n";
 }
 
-RunSummary run(int sample_every, int check_every, const std::string& criterion = "unbalanced_force = 1e-3\n") {
+RunSummary run(int sample_every, int check_every, const std::string& criterion = by_force_balance) {
   RunOptions quiet;
   quiet.progress = false;
   return run_scene(parse_scene(scene_text(sample_every, check_every, criterion), "check.toml"), quiet);
