@@ -10,6 +10,7 @@ add_executable(physics_tests
   test_cluster_rotation.cpp
   test_hertz.cpp
   test_force_balance.cpp
+  test_relaxation_rules.cpp
   test_snapshot.cpp)
 target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(physics_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
