@@ -168,6 +168,12 @@ MUTATIONS = [
     m("snapshot-field-swap", "measurement", V + "observables/snapshot_fields.hpp",
       "[](auto& s) -> auto& { return s.fabric_dev; });", "[](auto& s) -> auto& { return s.stress_dev; });",
       "a copy-pasted field table row: fabric_dev reports sigma_dev"),
+    m("collision-start-not-interpolated", "measurement", V + "protocol/collision.hpp",
+      "      start = crossing(previous, now, &Sample::overlap);", "      start = now;",
+      "a collision's start taken at its first step in contact, not interpolated to delta = 0 (t_c, e off by O(dt))"),
+    m("collision-end-rate-not-interpolated", "measurement", V + "protocol/collision.hpp",
+      "m.e = -end.rate / start.rate;", "m.e = -now.rate / start.rate;",
+      "e from the overlap rate at the step after the contact's end, not interpolated to the end (off by O(dt))"),
 
     # ---- moduli: probe route, Hessian route, moduli from responses ------------------------------
     m("hessian-no-prestress", "moduli", V + "moduli/stiffness_matrix.hpp",

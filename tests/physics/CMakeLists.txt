@@ -9,6 +9,7 @@ add_executable(physics_tests
   test_fabric.cpp
   test_cluster_rotation.cpp
   test_hertz.cpp
+  test_collision_measurement.cpp
   test_force_balance.cpp
   test_relaxation_rules.cpp
   test_snapshot.cpp)
