@@ -28,7 +28,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace veridem {
 namespace test_hertz {
@@ -91,6 +93,63 @@ TYPED_TEST(HertzCollisionTest, ContactTimeAndRestitutionMatchTheClosedForm) {
       std::printf("%s + %s m, E* %s, v0 %s, N %d: t_c error %.3g, e error %.3g, bound %.3g\n", pair.r1, pair.r2,
                   pair.effective_modulus, pair.v0, divisor, err.t_c, err.e, err.bound);
     }
+}
+
+// The Hertzian potential energy against the work of its force, through the
+// dynamics: over an undamped collision E = E_kin + E_el (the snapshot's,
+// observables/snapshot.hpp) is conserved up to velocity Verlet's energy
+// error.  Velocity Verlet conserves the shadow energy H + dt^2 H2 with
+// H2 = V'' v^2 / 12 - |V'|^2 / (24 m_red) (Hairer, Lubich & Wanner,
+// "Geometric Numerical Integration", IX.8) up to O(dt^4), and H2 = 0 in
+// free flight (V' = V'' = 0 at delta = 0 for Hertz), so E_n - E_0 = -dt^2 H2.
+// With V'' <= k_max = m_red omega_max^2, v <= v0 and, at the peak,
+// f_max = (5/4) m_red v0^2 / delta_max (since (2/5) f_max delta_max =
+// m_red v0^2 / 2) and omega_max^2 = (3/2) f_max / (m_red delta_max):
+//   |E_n - E_0| / E_0 <= (1/6 + 1/12 * (25/16)(8/15)) (omega_max dt)^2
+//                      < 0.24 (omega_max dt)^2;
+// asserted: (omega_max dt)^2 / 2 (the O(dt^4) remainder inside the factor
+// 2) plus the round-off floor.  A potential that is not the integral of
+// the force (e.g. f delta / 2) is off by 25 % at the peak.
+template <class T> class HertzEnergy : public ::testing::Test {};
+TYPED_TEST_SUITE(HertzEnergy, WideEnough, testing::PrecisionName);
+
+TYPED_TEST(HertzEnergy, KineticPlusElasticIsConservedThroughAnUndampedCollision) {
+  using T = TypeParam;
+  using reference::Real;
+  for (const HertzPair& pair : pairs) {
+    const Real r1(pair.r1), r2(pair.r2), E(pair.effective_modulus), v0(pair.v0), rho(2000);
+    const Real pi = boost::math::constants::pi<Real>();
+    const Real m1 = 4 * pi * r1 * r1 * r1 * rho / 3, m2 = 4 * pi * r2 * r2 * r2 * rho / 3;
+    const reference::HertzCollision<Real> exact = reference::hertz_collision(E, r1, r2, m1, m2, v0);
+    CollisionSetup<T> c;
+    c.r1 = from_decimal<T>(pair.r1), c.r2 = from_decimal<T>(pair.r2);
+    c.m1 = sphere_volume(c.r1) * T(2000), c.m2 = sphere_volume(c.r2) * T(2000);
+    const T speed = from_decimal<T>(pair.v0);
+    c.v1 = speed * c.m2 / (c.m1 + c.m2), c.v2 = -speed * c.m1 / (c.m1 + c.m2);
+    c.dt = T(exact.t_c) / 100;
+    c.gap = speed * c.dt * 10 / 3;  // contact starts a third of a step into a step
+    const T modulus = from_decimal<T>(pair.effective_modulus);
+    const auto params = model_parameters<Hertz, T>([&](std::string_view, std::string_view) { return modulus; });
+    Simulation<Hertz, T> sim(collision_system(c), params, c.dt);
+    auto energy = [&] {
+      const Snapshot<T> s = snapshot(sim);
+      return double(s.kinetic_energy + s.elastic_energy);
+    };
+    const double e0 = energy();
+    double largest = 0;
+    for (int n = 0; n < 120 + 10; ++n) {  // the approach (3.3 steps), the contact (100), beyond
+      sim.step();
+      largest = std::max(largest, std::abs(energy() - e0) / e0);
+    }
+    const Real reduced_radius = r1 * r2 / (r1 + r2), m_red = m1 * m2 / (m1 + m2);
+    const double omega_max = double(sqrt(2 * E * sqrt(reduced_radius * exact.max_overlap) / m_red));
+    const double floor = std::sqrt(130.0) * double(eps<T>()) * double(2 * (r1 + r2) / exact.max_overlap);
+    const double bound = std::pow(omega_max * double(c.dt), 2) / 2 + floor;
+    EXPECT_LE(largest, bound) << pair.r1 << " + " << pair.r2 << ", E* " << pair.effective_modulus;
+    EXPECT_TRUE(snapshot(sim).contacts == 0) << "the run must end after the contact";
+    std::printf("%s + %s m, E* %s: max |E - E0| / E0 = %.3g, bound %.3g\n", pair.r1, pair.r2, pair.effective_modulus,
+                largest, bound);
+  }
 }
 
 }  // namespace test_hertz
