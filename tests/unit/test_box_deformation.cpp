@@ -1,10 +1,13 @@
 // The box deformation moves every particle affinely, and the overlap rate
 // a dashpot reads includes the affine flow (docs/model.md, "Box deformation").
 #include "veridem/contact/law_registry.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace veridem {
 namespace test_box_deformation {
@@ -61,6 +64,38 @@ TEST(BoxDeformation, OverlapRateIncludesTheAffineFlow) {
   const double measured = (overlap_and_rate().first - before) / dt;
   EXPECT_LT(predicted, 0) << "extension along the contact opens it";
   EXPECT_NEAR(measured, predicted, rate * dt * std::abs(predicted) + 1e-16 / dt);
+}
+
+// The forces a step starts from are those of the current box: after a new
+// strain rate (the dashpot reads the affine flow) and after a strain jump
+// (the overlaps change), before any step.  Two touching spheres at rest
+// along x, overlap delta0 = 1 um, the paper's k and gamma: the force on the
+// right sphere is f = k delta + gamma d delta/dt along +x, with
+// d delta/dt = -rate_x l_x (docs/model.md, "Box deformation").  Round-off:
+// delta is a difference of coordinates of about 0.01 m, so it carries a few
+// eps * 0.01 m ~ 1e-17 m, i.e. 1e-9 N in k delta; the tolerance is 1e-8 N.
+// A step taken with the forces of the old rate or the old box would start
+// 0.8 N (the dashpot at the new rate) or 20 N (the jump's extra overlap) off.
+constexpr double k = 1e8, gamma = 1, force_tolerance = 1e-8;
+
+TEST(BoxDeformation, ANewStrainRateRefreshesTheForcesBeforeTheNextStep) {
+  const System<double> start = two_spheres(-1e-6);
+  Simulation<PaperModel, double> sim(start, make_params<PaperModel>(k, gamma, 0.0), 1e-9);
+  const double rate = 400, l = start.particles.position[1].x() - start.particles.position[0].x();
+  sim.set_strain_rate(Vec3<double>(rate, 0, 0));
+  const double expected = k * (2e-3 - l) + gamma * (-rate * l);
+  EXPECT_NEAR(sim.forces()[1].x(), expected, force_tolerance);
+  EXPECT_NEAR(sim.forces()[0].x(), -expected, force_tolerance);
+}
+
+TEST(BoxDeformation, AStrainJumpRefreshesTheForcesBeforeTheNextStep) {
+  const System<double> start = two_spheres(-1e-6);
+  Simulation<PaperModel, double> sim(start, make_params<PaperModel>(k, gamma, 0.0), 1e-9);
+  const double jump = -1e-4, l = start.particles.position[1].x() - start.particles.position[0].x();
+  sim.apply_strain(Vec3<double>(jump, 0, 0));  // compression along x: the overlap grows by about 0.2 um
+  const double expected = k * (2e-3 - l * std::exp(jump));
+  EXPECT_NEAR(sim.forces()[1].x(), expected, force_tolerance);
+  EXPECT_NEAR(sim.forces()[0].x(), -expected, force_tolerance);
 }
 
 }  // namespace test_box_deformation
