@@ -48,15 +48,24 @@ struct Errors {
   double t_c, e, bound;
 };
 
-template <class T> Errors hertz_errors(const HertzPair& pair, int divisor) {
+// A head-on collision of `pair` at dt = t_c / divisor: the oracle's inputs,
+// in 50 digits, from the documented parameters, and the simulated collision
+// set up from the same decimal text.
+template <class T> struct HertzProblem {
+  reference::Real r1, r2, m_red, omega_max;  // omega_max^2 = 2 E* sqrt(R* delta_max) / m_red
+  reference::HertzCollision<reference::Real> exact;
+  CollisionSetup<T> setup;
+  typename Hertz::template Params<T> params;
+};
+
+template <class T> HertzProblem<T> hertz_problem(const HertzPair& pair, int divisor) {
   using reference::Real;
-  // The oracle's inputs, in 50 digits, from the documented parameters.
   const Real r1(pair.r1), r2(pair.r2), E(pair.effective_modulus), v0(pair.v0), rho(2000);
   const Real pi = boost::math::constants::pi<Real>();
   const Real m1 = 4 * pi * r1 * r1 * r1 * rho / 3, m2 = 4 * pi * r2 * r2 * r2 * rho / 3;
   const reference::HertzCollision<Real> exact = reference::hertz_collision(E, r1, r2, m1, m2, v0);
+  const Real reduced_radius = r1 * r2 / (r1 + r2), m_red = m1 * m2 / (m1 + m2);
 
-  // The simulated collision, set up from the same decimal text.
   CollisionSetup<T> c;
   c.r1 = from_decimal<T>(pair.r1), c.r2 = from_decimal<T>(pair.r2);
   c.m1 = sphere_volume(c.r1) * T(2000), c.m2 = sphere_volume(c.r2) * T(2000);
@@ -66,15 +75,17 @@ template <class T> Errors hertz_errors(const HertzPair& pair, int divisor) {
   c.gap = speed * T(exact.t_c) * 3 / 10 + speed * c.dt / 3;  // contact starts a third of a step into a step
   const T modulus = from_decimal<T>(pair.effective_modulus);
   const auto params = model_parameters<Hertz, T>([&](std::string_view, std::string_view) { return modulus; });
-  const CollisionMeasurement<T> m = measure_collision<Hertz>(c, params, T(10 * exact.t_c));
+  return {r1, r2, m_red, sqrt(2 * E * sqrt(reduced_radius * exact.max_overlap) / m_red), exact, c, params};
+}
 
-  using std::sqrt;
-  const Real reduced_radius = r1 * r2 / (r1 + r2), m_red = m1 * m2 / (m1 + m2);
-  const double omega_max = double(sqrt(2 * E * sqrt(reduced_radius * exact.max_overlap) / m_red));
-  const double dt = double(exact.t_c) / divisor;
-  const double floor = std::sqrt(double(m.steps)) * double(eps<T>()) * double(2 * (r1 + r2) / exact.max_overlap);
-  return {std::abs(double(Real(m.t_c) / exact.t_c - 1)), std::abs(double(m.e) - 1),
-          std::pow(omega_max * dt, 2) / 24 + floor};
+template <class T> Errors hertz_errors(const HertzPair& pair, int divisor) {
+  using reference::Real;
+  const HertzProblem<T> x = hertz_problem<T>(pair, divisor);
+  const CollisionMeasurement<T> m = measure_collision<Hertz>(x.setup, x.params, T(10 * x.exact.t_c));
+  const double dt = double(x.exact.t_c) / divisor;
+  const double floor = std::sqrt(double(m.steps)) * double(eps<T>()) * double(2 * (x.r1 + x.r2) / x.exact.max_overlap);
+  return {std::abs(double(Real(m.t_c) / x.exact.t_c - 1)), std::abs(double(m.e) - 1),
+          std::pow(double(x.omega_max) * dt, 2) / 24 + floor};
 }
 
 // Unequal radii (w = 3, as in the paper), two moduli and speeds.
@@ -115,36 +126,22 @@ TYPED_TEST_SUITE(HertzEnergy, WideEnough, testing::PrecisionName);
 
 TYPED_TEST(HertzEnergy, KineticPlusElasticIsConservedThroughAnUndampedCollision) {
   using T = TypeParam;
-  using reference::Real;
   for (const HertzPair& pair : pairs) {
-    const Real r1(pair.r1), r2(pair.r2), E(pair.effective_modulus), v0(pair.v0), rho(2000);
-    const Real pi = boost::math::constants::pi<Real>();
-    const Real m1 = 4 * pi * r1 * r1 * r1 * rho / 3, m2 = 4 * pi * r2 * r2 * r2 * rho / 3;
-    const reference::HertzCollision<Real> exact = reference::hertz_collision(E, r1, r2, m1, m2, v0);
-    CollisionSetup<T> c;
-    c.r1 = from_decimal<T>(pair.r1), c.r2 = from_decimal<T>(pair.r2);
-    c.m1 = sphere_volume(c.r1) * T(2000), c.m2 = sphere_volume(c.r2) * T(2000);
-    const T speed = from_decimal<T>(pair.v0);
-    c.v1 = speed * c.m2 / (c.m1 + c.m2), c.v2 = -speed * c.m1 / (c.m1 + c.m2);
-    c.dt = T(exact.t_c) / 100;
-    c.gap = speed * c.dt * 10 / 3;  // contact starts a third of a step into a step
-    const T modulus = from_decimal<T>(pair.effective_modulus);
-    const auto params = model_parameters<Hertz, T>([&](std::string_view, std::string_view) { return modulus; });
-    Simulation<Hertz, T> sim(collision_system(c), params, c.dt);
+    const HertzProblem<T> x = hertz_problem<T>(pair, 100);
+    Simulation<Hertz, T> sim(collision_system(x.setup), x.params, x.setup.dt);
     auto energy = [&] {
       const Snapshot<T> s = snapshot(sim);
       return double(s.kinetic_energy + s.elastic_energy);
     };
     const double e0 = energy();
     double largest = 0;
-    for (int n = 0; n < 120 + 10; ++n) {  // the approach (3.3 steps), the contact (100), beyond
+    const int steps = 150;  // the approach (30.3 steps), the contact (100), beyond
+    for (int n = 0; n < steps; ++n) {
       sim.step();
       largest = std::max(largest, std::abs(energy() - e0) / e0);
     }
-    const Real reduced_radius = r1 * r2 / (r1 + r2), m_red = m1 * m2 / (m1 + m2);
-    const double omega_max = double(sqrt(2 * E * sqrt(reduced_radius * exact.max_overlap) / m_red));
-    const double floor = std::sqrt(130.0) * double(eps<T>()) * double(2 * (r1 + r2) / exact.max_overlap);
-    const double bound = std::pow(omega_max * double(c.dt), 2) / 2 + floor;
+    const double floor = std::sqrt(double(steps)) * double(eps<T>()) * double(2 * (x.r1 + x.r2) / x.exact.max_overlap);
+    const double bound = std::pow(double(x.omega_max) * double(x.setup.dt), 2) / 2 + floor;
     EXPECT_LE(largest, bound) << pair.r1 << " + " << pair.r2 << ", E* " << pair.effective_modulus;
     EXPECT_TRUE(snapshot(sim).contacts == 0) << "the run must end after the contact";
     std::printf("%s + %s m, E* %s: max |E - E0| / E0 = %.3g, bound %.3g\n", pair.r1, pair.r2, pair.effective_modulus,
