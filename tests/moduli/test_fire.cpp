@@ -57,7 +57,7 @@ TYPED_TEST(FireLattice, RelaxesAPerturbedLatticeBackToIt) {
   System<T> perturbed = lattice;
   std::mt19937_64 stream(20261216);
   for (auto& x : perturbed.particles.position)
-    for (int a = 0; a < 3; ++a) x[a] += T(double(stream() >> 11) / 9007199254740992.0 * 2 - 1) * delta0 / 5;
+    for (int a = 0; a < 3; ++a) x[a] += T(testing::symmetric_unit(stream)) * delta0 / 5;
   Simulation<PaperModel, T> sim(perturbed, params, dt);
   const double before = double((detail::static_stress(sim) - exact).norm());
   ASSERT_GT(before, 10 * tolerance) << "the perturbation must move the stress well beyond the tolerance";

@@ -113,9 +113,9 @@ TEST(ProbeContacts, OpenedAndClosedAreCountedAgainstTheBase) {
 TEST(ProbeStart, TheProbesStartFromTheRelaxedBase) {
   const double radius = 1e-3, delta0 = 2 * radius / 10, dt = testing::paper_time_step<double>();
   System<double> perturbed = cubic_lattice(LatticeKind::fcc, 2, radius, delta0, 2000.0);
-  std::mt19937_64 stream(20261223);  // the same numbers with every standard library
+  std::mt19937_64 stream(20261223);
   for (auto& x : perturbed.particles.position)
-    for (int a = 0; a < 3; ++a) x[a] += (double(stream() >> 11) / 9007199254740992.0 * 2 - 1) * delta0 / 5;
+    for (int a = 0; a < 3; ++a) x[a] += testing::symmetric_unit(stream) * delta0 / 5;
   const ProbeSettings<double> settings{1e-12, {1e-9, 100000 * dt}};
   const ProbeResult<double> p = probe_moduli<PaperModel>(perturbed, testing::paper_params<double>(), dt, settings);
   ASSERT_TRUE(p.base_relaxation.relaxed);

@@ -41,7 +41,8 @@
 namespace veridem {
 namespace test_collision_measurement {
 
-constexpr double pi = 3.14159265358979323846, k = 1e8, density = 2000, u = 1;  // approach speed [m/s]
+constexpr double k = 1e8, density = 2000, u = 1;  // approach speed [m/s]
+const double pi = veridem::pi<double>();
 
 double sphere_mass(double r) { return 4 * pi * r * r * r * density / 3; }
 

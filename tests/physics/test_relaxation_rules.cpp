@@ -30,7 +30,7 @@ namespace test_relaxation_rules {
 // k * overlap pushes each neighbouring pair apart.
 constexpr double radius = 1e-3, k = 1e8, density = 2000, overlap0 = 2e-5;  // overlap 1 % of the diameter
 constexpr int n = 4;
-constexpr double pi = 3.14159265358979323846;
+const double pi = veridem::pi<double>();
 const double spacing = 2 * radius - overlap0, Lx = n * spacing, L_side = 10 * radius;
 const double mass = 4 * pi * radius * radius * radius * density / 3;
 

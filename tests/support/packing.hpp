@@ -11,9 +11,14 @@
 #include "veridem/protocol/stages.hpp"
 #include "veridem/scene/scene.hpp"
 
+#include <random>
 #include <string>
 
 namespace veridem::testing {
+
+// A draw in [-1, 1) from a 64-bit Mersenne twister (53 random bits), the
+// same with every standard library (std::uniform_real_distribution is not).
+inline double symmetric_unit(std::mt19937_64& stream) { return double(stream() >> 11) / 9007199254740992.0 * 2 - 1; }
 
 // The paper's k, gamma, gamma_b in precision T.
 template <class T> typename PaperModel::template Params<T> paper_params() {
