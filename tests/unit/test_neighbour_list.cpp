@@ -17,6 +17,7 @@
 #include "veridem/partition/all_pairs.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/initial_state.hpp"
+#include "support/fast_gas.hpp"
 
 #include <gtest/gtest.h>
 
@@ -47,27 +48,6 @@ template <class T> PairList<T> listed_pairs(const System<T>& s, const CellList<T
   return out;
 }
 
-template <class T> System<T> gas(std::uint64_t seed) {
-  RandomStream random(seed);
-  System<T> s;
-  const T r_min = T(5) / 10000, r_max = 3 * r_min;
-  T solid = 0;
-  for (int i = 0; i < 200; ++i) {
-    s.particles.radius.push_back(r_min + T(random.uniform()) * (r_max - r_min));
-    solid += sphere_volume(s.particles.radius.back());
-  }
-  s.particles.radius[0] = r_max;
-  using std::cbrt;
-  const T edge = cbrt(solid * 10 / 3);  // volume fraction 0.3
-  s.box.reference_edges = Vec3<T>(edge, edge, edge);
-  s.particles.position.assign(200, Vec3<T>::Zero());
-  s.particles.velocity.assign(200, Vec3<T>::Zero());
-  set_masses(s.particles, T(2000));
-  randomise_positions(s, random);
-  randomise_velocities(s, random, T(100));
-  return s;
-}
-
 struct RunResult {
   int steps, contacts_seen, crossings;
   std::size_t builds;
@@ -79,7 +59,7 @@ struct RunResult {
 // every step.  A list built once and never rebuilt is compared too: it must
 // go wrong somewhere, or the run would not test the rebuilds.
 template <class T> RunResult run_and_compare(const Vec3<T>& direction, const T& strain, int steps) {
-  const System<T> s0 = gas<T>(7);
+  const System<T> s0 = testing::fast_gas<T>(200, 7);
   const T m_min = sphere_volume(T(5) / 10000) * 2000;
   const T dt = contact_duration(reduced_mass(m_min, m_min), T(100000000), T(1)) / 50;
   Simulation<Paper, T> sim(s0, make_params<Paper>(T(100000000), T(1), T(1) / 10), dt);

@@ -1,32 +1,41 @@
-// No heap allocation in the step loop, in any precision: a time step of the
-// dynamics (integrate/velocity_verlet.hpp) and a FIRE step (relax/fire.hpp),
-// neighbour-list rebuilds included, reuse their buffers.
+// No heap allocation in the step loop, in any precision, except when the
+// neighbour list outgrows its room: a time step of the dynamics
+// (integrate/velocity_verlet.hpp) and a FIRE step (relax/fire.hpp) reuse
+// their buffers, and a list rebuild allocates only when its list is longer
+// than the room made at the last rebuild that allocated, a quarter more than
+// that list (partition/cell_list.hpp, reserve_ahead).
 //
 // This file replaces the global operator new of its own test program
 // (allocation_tests) with one that counts calls while a test has armed it.
 // Every heap allocation of the C++ library goes through these operators, so
-// a count of zero over hundreds of steps with several list rebuilds is the
-// claim itself; the test also asserts that rebuilds happened, so it cannot
-// pass by never exercising them.
+// the counts per step are the claim itself: a step that allocates must have
+// a list longer than the room, and makes at most the three allocations of
+// the list's growth (the scratch pairs while they are collected, then room
+// in both buffers).  The tests also assert that rebuilds happened, so they
+// cannot pass by never exercising them.
 //
-// The run: 150 spheres of the paper's radii (w = 3) at volume fraction 0.3,
-// velocity components up to 100 m/s, the paper's law at dt = t_c,min / 50,
-// the box shearing at a true strain rate of 5e3 / s (affine scaling every
-// step).  At these speeds the list is rebuilt every few hundred steps (the
-// skin is r_min / 5 = 1e-4 m, a particle moves up to 1.7e-7 m per step).
-// FIRE relaxes the same spheres squeezed to volume fraction 0.66 from rest.
-// 300 warm-up steps let the list reach its working length first: a vector
-// grows geometrically, so after the first rebuilds it has room.
+// The run: the pair-search tests' gas (support/fast_gas.hpp), 150 spheres
+// of the paper's radii (w = 3) at volume fraction 0.3, velocity components
+// up to 100 m/s, the paper's law at dt = t_c,min / 50, the box shearing at a
+// true strain rate of 5e3 / s at constant volume (affine scaling every step,
+// the cell counts change).  At these speeds the list is rebuilt every few
+// hundred steps (the skin is r_min / 5 = 1e-4 m, a particle moves up to
+// 1.7e-7 m per step); so few pairs fluctuate widely (40 to 76 candidates),
+// so the list does outgrow its room.  FIRE relaxes the same spheres
+// squeezed to volume fraction 0.66 from rest.
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/protocol/initial_state.hpp"
 #include "veridem/relax/fire.hpp"
+#include "support/fast_gas.hpp"
 #include "support/precisions.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -99,30 +108,10 @@ template <class F> long allocations_during(F&& f) {
   return allocations.load();
 }
 
-template <class T> System<T> fast_gas() {
-  RandomStream random(11);
-  System<T> s;
-  const T r_min = T(5) / 10000, r_max = 3 * r_min;
-  T solid = 0;
-  for (int i = 0; i < 150; ++i) {
-    s.particles.radius.push_back(r_min + T(random.uniform()) * (r_max - r_min));
-    solid += sphere_volume(s.particles.radius.back());
-  }
-  using std::cbrt;
-  const T edge = cbrt(solid * 10 / 3);
-  s.box.reference_edges = Vec3<T>(edge, edge, edge);
-  s.particles.position.assign(150, Vec3<T>::Zero());
-  s.particles.velocity.assign(150, Vec3<T>::Zero());
-  set_masses(s.particles, T(2000));
-  randomise_positions(s, random);
-  randomise_velocities(s, random, T(100));
-  return s;
-}
-
 // The gas squeezed affinely to volume fraction 0.66: overlaps of up to a few
 // per cent of a radius, which FIRE pushes apart over many skins.
 template <class T> System<T> squeezed_gas() {
-  System<T> s = fast_gas<T>();
+  System<T> s = testing::fast_gas<T>(150, 11);
   using std::cbrt;
   const T factor = cbrt(T(3) / 10 / (T(66) / 100));
   s.box.reference_edges *= factor;
@@ -146,29 +135,76 @@ TEST(StepAllocations, TheCounterSeesAnAllocation) {
 template <class T> class StepAllocations : public ::testing::Test {};
 TYPED_TEST_SUITE(StepAllocations, testing::AllPrecisions, testing::PrecisionName);
 
-TYPED_TEST(StepAllocations, NoneInTimeStepsWithListRebuilds) {
-  using T = TypeParam;
-  Simulation<Paper, T> sim(fast_gas<T>(), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
-  sim.set_strain_rate(Vec3<T>(-5000, 0, 5000));
-  for (int n = 0; n < 300; ++n) sim.step();
-  const std::size_t builds = sim.cells().builds();
-  const long made = allocations_during([&] {
-    for (int n = 0; n < 1500; ++n) sim.step();
-  });
-  EXPECT_GE(sim.cells().builds() - builds, 2u) << "the window must contain list rebuilds";
-  EXPECT_EQ(made, 0) << "heap allocations in 1500 steps";
+// Boost.Multiprecision's exp for cpp_bin_float (bin50) builds a constant
+// from its decimal text on its first call in a process, with 4 allocations
+// (this test found them, at the first step of a deforming box, whose edges
+// are L0 exp(strain)): a one-time set-up of the library, not a cost of the
+// step loop, so it is made before counting.
+template <class T> void first_exp_of_the_process() {
+  using std::exp;
+  EXPECT_GT(exp(T(1) / 3), T(1));
 }
 
-TYPED_TEST(StepAllocations, NoneInFireSteps) {
+// Steps `step` 1800 times from the first step on, and checks every step's
+// allocations against the list's growth.
+template <class Stepper, class Step> void expect_allocations_only_when_the_list_outgrows_its_room(Stepper& stepper, Step&& step) {
+  const std::size_t builds = stepper.cells().builds();
+  std::size_t grown_at = stepper.cells().candidates(), growths = 0, longest = grown_at;
+  for (int n = 0; n < 1800; ++n) {
+    const long made = allocations_during(step);
+    const std::size_t now = stepper.cells().candidates();
+    longest = std::max(longest, now);
+    if (made == 0) continue;
+    EXPECT_GT(now, grown_at + grown_at / 4) << "step " << n << " allocated " << made << " times with a list of " << now
+                                            << " pairs, within the room made for " << grown_at;
+    EXPECT_LE(made, 3) << "step " << n << ": more allocations than the list's growth";
+    grown_at = now;
+    ++growths;
+  }
+  EXPECT_GE(stepper.cells().builds() - builds, 2u) << "the run must contain list rebuilds";
+  std::printf("candidate pairs: longest %zu; the list grew %zu times\n", longest, growths);
+}
+
+TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomInTimeSteps) {
+  using T = TypeParam;
+  Simulation<Paper, T> sim(testing::fast_gas<T>(150, 11), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
+  sim.set_strain_rate(Vec3<T>(-5000, 0, 5000));
+  first_exp_of_the_process<T>();
+  expect_allocations_only_when_the_list_outgrows_its_room(sim, [&] { sim.step(); });
+}
+
+TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomInFireSteps) {
   using T = TypeParam;
   Fire<Paper, T> fire(squeezed_gas<T>(), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
-  for (int n = 0; n < 300; ++n) fire.step();
-  const std::size_t builds = fire.cells().builds();
-  const long made = allocations_during([&] {
-    for (int n = 0; n < 1500; ++n) fire.step();
-  });
-  EXPECT_GE(fire.cells().builds() - builds, 2u) << "the window must contain list rebuilds";
-  EXPECT_EQ(made, 0) << "heap allocations in 1500 FIRE steps";
+  first_exp_of_the_process<T>();
+  expect_allocations_only_when_the_list_outgrows_its_room(fire, [&] { fire.step(); });
+}
+
+// The cells' buffers have room for the most cells the box's volume holds
+// (partition/cell_grid.hpp): pure shear that raises the cell count from
+// 10 x 10 x 10 to 10 x 10 x 11 at constant volume rebuilds without
+// allocating.  Eight spheres far apart, so the pair list stays empty.
+TYPED_TEST(StepAllocations, NoneWhenPureShearAddsCells) {
+  using T = TypeParam;
+  using std::log;
+  System<T> s;
+  const T radius = T(1) / 1000, width = 2 * radius + default_skin(radius);  // the search width of build()
+  const T edge = width * 105 / 10;                                          // 10.5 cells
+  s.box.reference_edges = Vec3<T>(edge, edge, edge);
+  for (int i = 0; i < 8; ++i) {
+    s.particles.position.push_back(Vec3<T>(i % 2 + T(1) / 2, i / 2 % 2 + T(1) / 2, i / 4 + T(1) / 2) * (edge / 2));
+    s.particles.velocity.push_back(Vec3<T>::Zero());
+    s.particles.radius.push_back(radius);
+  }
+  set_masses(s.particles, T(2000));
+  CellList<T> cells;
+  cells.build(s, radius);
+  const T shrink = log(T(1002) / 1050);  // x: 10.02 cells wide, z: 10.5^2 / 10.02 = 11.003
+  s.box.strain = Vec3<T>(shrink, 0, -shrink);
+  for (auto& x : s.particles.position) x = x.cwiseProduct(s.box.edges().cwiseQuotient(s.box.reference_edges));
+  first_exp_of_the_process<T>();
+  EXPECT_EQ(allocations_during([&] { cells.build(s, radius); }), 0);
+  EXPECT_EQ(cells.candidates(), 0u);
 }
 
 }  // namespace

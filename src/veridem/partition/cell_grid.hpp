@@ -6,8 +6,9 @@
 // three cells along an edge the periodic neighbours -1 and +1 are the same
 // cell (or the cell itself): the stencil is de-duplicated, so no pair is
 // visited twice.  Stencils depend only on the cell counts and are kept until
-// the counts change; every buffer is reused, so a rebuild allocates nothing
-// once the particle count is fixed.
+// the counts change; every buffer is reused and the per-cell ones have room
+// for the most cells the box's volume holds, so a rebuild allocates nothing
+// once the particle count is fixed, unless the box grew in volume.
 #pragma once
 
 #include "veridem/space/particles.hpp"
@@ -27,6 +28,7 @@ template <class T> class CellGrid {
     const Vec3<T> L = s.box.edges();
     std::array<int, 3> cells;
     for (int k = 0; k < 3; ++k) cells[k] = std::max(1, static_cast<int>(T(floor(L[k] / width))));
+    reserve_cells(cells, L, width);
     if (cells != cells_) {
       cells_ = cells;
       make_stencils();
@@ -75,6 +77,19 @@ template <class T> class CellGrid {
     std::array<int, 27> cells;
     int size;
   };
+
+  // Room for as many cells as the box's volume can hold: n_0 n_1 n_2 <=
+  // V / width^3 while every edge is at least `width` wide, so a change of the
+  // cell counts at constant volume (pure shear) allocates nothing.
+  void reserve_cells(const std::array<int, 3>& cells, const Vec3<T>& L, const T& width) {
+    const T volume_bound = L[0] / width * (L[1] / width) * (L[2] / width);
+    const std::size_t most = std::max(static_cast<std::size_t>(cells[0]) * cells[1] * cells[2],
+                                      static_cast<std::size_t>(static_cast<double>(volume_bound)));
+    if (stencil_.capacity() >= most) return;
+    stencil_.reserve(most);
+    first_.reserve(most + 1);
+    fill_.reserve(most);
+  }
 
   // For every cell, the distinct cells adjacent to it (periodically, itself
   // included), sorted.

@@ -9,8 +9,9 @@
 // precision, exactly as partition/all_pairs.hpp decides them, and visited in
 // its order (i ascending, then j): the contact set, the branch vectors and
 // the visiting order equal the all-pairs search bit for bit, for the state
-// of the last build() or update().  Buffers are reused, so a rebuild
-// allocates only when the list grows beyond its largest length so far.
+// of the last build() or update().  Buffers are reused with room ahead of
+// need (reserve_ahead): a rebuild allocates only when its list is more than
+// a quarter longer than the list of the last rebuild that did.
 #pragma once
 
 #include "veridem/partition/cell_grid.hpp"
@@ -51,6 +52,7 @@ template <class T> class CellList {
       const T reach = r[i] + r[j] + skin;
       if (minimum_image(x[i], x[j], L).squaredNorm() < reach * reach) pairs_.push_back({i, j});
     });
+    reserve_ahead(pairs_.size());
     row_.assign(n + 1, 0);
     for (const Pair& p : pairs_) ++row_[p.i + 1];
     for (std::size_t i = 0; i < n; ++i) row_[i + 1] += row_[i];
@@ -123,6 +125,18 @@ template <class T> class CellList {
   struct Pair {
     std::size_t i, j;
   };
+
+  // When this list does not fit the candidate buffers, they are given room
+  // for a quarter more: a rebuild allocates only when its list is longer
+  // than that, so a run whose longest list is c_max times its first
+  // allocates at about log(c_max) / log(1.25) rebuilds, none once the
+  // list has reached its working length.
+  void reserve_ahead(std::size_t pairs) {
+    if (partner_.capacity() >= pairs) return;
+    const std::size_t room = pairs + pairs / 4;
+    pairs_.reserve(room);
+    partner_.reserve(room);
+  }
 
   static void check_edges(const Vec3<T>& L, const T& r_max) {
     for (int k = 0; k < 3; ++k)
