@@ -110,7 +110,7 @@ class GuardStopsTheRun(unittest.TestCase):
 class MemoryRefusal(unittest.TestCase):
     """A scene that needs more memory than the machine has is refused before
     anything is allocated (docs/hard-cases.md, "Memory"): 2e9 particles need
-    about 2e9 x 336 B = 672 GB in double, beyond any machine this runs on."""
+    about 2e9 x 392 B = 784 GB in double, beyond any machine this runs on."""
 
     def test_huge_scene_is_refused_with_the_estimate(self):
         with tempfile.TemporaryDirectory() as folder:
@@ -120,7 +120,7 @@ class MemoryRefusal(unittest.TestCase):
             out = os.path.join(folder, "huge.h5")
             run = subprocess.run([VERIDEM, "run", scene, "-o", out, "-q"], capture_output=True, text=True, timeout=60)
             self.assertNotEqual(run.returncode, 0)
-            self.assertIn(scene + ": a run of 2000000000 particles in double needs about 672 GB", run.stderr)
+            self.assertIn(scene + ": a run of 2000000000 particles in double needs about 784 GB", run.stderr)
             self.assertIn("GB available: refused before it starts", run.stderr)
             self.assertEqual(os.listdir(folder), ["huge.toml"])
 

@@ -6,6 +6,7 @@ add_executable(unit_tests
   test_registry.cpp
   test_tensor_invariants.cpp
   test_box_deformation.cpp
+  test_wrap.cpp
   test_state_reader.cpp
   test_golden_start.cpp
   test_shipped_scenes.cpp

@@ -1,8 +1,8 @@
 // How much memory a run will need, and refusing one the machine cannot hold
 // before anything is allocated (docs/hard-cases.md, "Memory").
 //
-// The estimate is the measured peak of a run, 336 bytes per particle in
-// double (docs/performance.md, "Peak memory"): about 42 values of 8 bytes,
+// The estimate is the measured peak of a run, 392 bytes per particle in
+// double (docs/performance.md, "Peak memory"): 49 values of 8 bytes,
 // scaled here to the size of the precision's value (16 for long double and
 // float128, more for bin50).  Sampled series and probe states come on top;
 // they are small unless a long run samples nearly every step.
@@ -21,7 +21,7 @@ namespace veridem {
 
 inline double estimated_run_bytes(std::size_t particles, Precision precision) {
   const std::size_t value_bytes = with_precision(precision, []<class T>() { return sizeof(T); });
-  constexpr double values_per_particle = 336.0 / 8;
+  constexpr double values_per_particle = 392.0 / 8;
   return double(particles) * values_per_particle * double(value_bytes < 8 ? 8 : value_bytes);
 }
 
@@ -44,7 +44,7 @@ inline void refuse_if_out_of_memory(const std::string& scene_path, std::size_t p
   std::ostringstream m;
   m.precision(3);
   m << scene_path << ": a run of " << particles << " particles in " << precision_names[static_cast<int>(precision)]
-    << " needs about " << needed / 1e9 << " GB (336 bytes per particle in double, scaled to the precision's "
+    << " needs about " << needed / 1e9 << " GB (392 bytes per particle in double, scaled to the precision's "
     << "values; docs/hard-cases.md), but the machine has " << *available / 1e9 << " GB available: refused before it "
     << "starts";
   throw std::runtime_error(m.str());

@@ -11,6 +11,7 @@
 #include "veridem/linalg.hpp"
 
 #include <cstddef>
+#include <limits>
 
 namespace veridem {
 
@@ -52,10 +53,19 @@ template <class T> Vec3<T> minimum_image(const Vec3<T>& a, const Vec3<T>& b, con
   return d;
 }
 
-// Maps a position into the primary cell [0, L).
+// Maps a position into the primary cell [0, L).  A coordinate well inside
+// (0, L), nearly every one in every step, is returned as it is: there x / L
+// rounds below 1, so floor(x / L) = 0 and the general formula gives x back
+// bit for bit anyway.  Skipping its division and rounding makes a double
+// step of the paper's scene about 4 % cheaper (docs/performance.md).
+// Where division is correctly rounded, x / L < 1 for every x < L: the
+// exact quotient is at most (L - u) / L, u the spacing just below L, which
+// is at most the largest value under 1.  The margin of 4 eps covers a
+// precision whose division might be off by an ulp.
 template <class T> Vec3<T> wrap(Vec3<T> x, const Vec3<T>& edges) {
   using std::floor;
   for (int k = 0; k < 3; ++k) {
+    if (x[k] > 0 && x[k] < edges[k] * (1 - 4 * std::numeric_limits<T>::epsilon())) continue;
     x[k] -= edges[k] * floor(x[k] / edges[k]);
     if (x[k] >= edges[k]) x[k] -= edges[k];  // floor rounding can leave x == L
   }
