@@ -17,12 +17,13 @@
 // The run: the pair-search tests' gas (support/fast_gas.hpp), 150 spheres
 // of the paper's radii (w = 3) at volume fraction 0.3, velocity components
 // up to 100 m/s, the paper's law at dt = t_c,min / 50, the box shearing at a
-// true strain rate of 5e3 / s at constant volume (affine scaling every step,
-// the cell counts change).  At these speeds the list is rebuilt every few
-// hundred steps (the skin is r_min / 5 = 1e-4 m, a particle moves up to
-// 1.7e-7 m per step); so few pairs fluctuate widely (40 to 76 candidates),
-// so the list does outgrow its room.  FIRE relaxes the same spheres
-// squeezed to volume fraction 0.66 from rest.
+// true strain rate of 5e3 / s at constant volume (affine scaling every step).
+// At these speeds the list is rebuilt every few hundred steps (the skin is
+// r_min / 5 = 1e-4 m, a particle moves up to 1.7e-7 m per step), and so few
+// pairs fluctuate widely (40 to 76 candidates) that the list does outgrow
+// its room.  FIRE relaxes the same spheres squeezed to volume fraction 0.66
+// from rest.  The strain of these runs is too small to change the cell
+// counts; NoneWhenPureShearAddsCells changes them.
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
