@@ -19,9 +19,12 @@
 
 namespace veridem {
 
+// The measured peak per particle of a run in double (docs/performance.md).
+inline constexpr double peak_bytes_per_particle_in_double = 392;
+
 inline double estimated_run_bytes(std::size_t particles, Precision precision) {
   const std::size_t value_bytes = with_precision(precision, []<class T>() { return sizeof(T); });
-  constexpr double values_per_particle = 392.0 / 8;
+  constexpr double values_per_particle = peak_bytes_per_particle_in_double / 8;
   return double(particles) * values_per_particle * double(value_bytes < 8 ? 8 : value_bytes);
 }
 
@@ -44,7 +47,8 @@ inline void refuse_if_out_of_memory(const std::string& scene_path, std::size_t p
   std::ostringstream m;
   m.precision(3);
   m << scene_path << ": a run of " << particles << " particles in " << precision_names[static_cast<int>(precision)]
-    << " needs about " << needed / 1e9 << " GB (392 bytes per particle in double, scaled to the precision's "
+    << " needs about " << needed / 1e9 << " GB (" << peak_bytes_per_particle_in_double
+    << " bytes per particle in double, scaled to the precision's "
     << "values; docs/hard-cases.md), but the machine has " << *available / 1e9 << " GB available: refused before it "
     << "starts";
   throw std::runtime_error(m.str());
