@@ -55,7 +55,7 @@ inline Stage run_stage(const std::string& duration) { return {RunStage{number(du
 template <class M, class T> std::string guarded_run(Simulation<M, T>& sim, const Stage& stage) {
   Progress quiet(false);
   const ProbeSettings<T> unused{T(0), {T(0), T(0)}};
-  StageRunner<M, T> runner(sim, 1000, unused, quiet);
+  StageRunner<T> runner(sim, 1000, unused, quiet);
   try {
     runner.run(stage, 1);
   } catch (const RunFault<T>& fault) {

@@ -53,7 +53,7 @@ inline System<double> jammed_packing(int particles, const std::string& volume_fr
   randomise_velocities(system, random, 1.0);
   Simulation<PaperModel, double> sim(std::move(system), paper_params<double>(), paper_time_step<double>());
   Progress quiet(false);
-  StageRunner<PaperModel, double> runner(sim, 1000, ProbeSettings<double>{1e-6, {1e-9, 1e-2}}, quiet);
+  StageRunner<double> runner(sim, 1000, ProbeSettings<double>{1e-6, {1e-9, 1e-2}}, quiet);
   for (std::size_t i = 0; i < scene.stages.size(); ++i) runner.run(scene.stages[i], i + 1);
   return sim.system();
 }

@@ -16,5 +16,6 @@ VERIDEM_WRITE_RUN(, double)
 VERIDEM_READ_STATE(, double)
 VERIDEM_STARTING_POINT(, double)
 VERIDEM_RUN_STAGES(, double)
+VERIDEM_STAGE_RUNNER(, double)
 VERIDEM_MODELS_IN(, double)
 }  // namespace veridem

@@ -16,5 +16,6 @@ VERIDEM_WRITE_RUN(, float)
 VERIDEM_READ_STATE(, float)
 VERIDEM_STARTING_POINT(, float)
 VERIDEM_RUN_STAGES(, float)
+VERIDEM_STAGE_RUNNER(, float)
 VERIDEM_MODELS_IN(, float)
 }  // namespace veridem

@@ -16,5 +16,6 @@ VERIDEM_WRITE_RUN(, long double)
 VERIDEM_READ_STATE(, long double)
 VERIDEM_STARTING_POINT(, long double)
 VERIDEM_RUN_STAGES(, long double)
+VERIDEM_STAGE_RUNNER(, long double)
 VERIDEM_MODELS_IN(, long double)
 }  // namespace veridem

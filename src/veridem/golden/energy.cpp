@@ -93,7 +93,7 @@ template <class M, class T> Series run(const Spec& spec, const System<double>& s
   Simulation<M, T> sim(widen<T>(start), make_params<M>(k, gamma, gamma_b), from_decimal<T>(dt_text));
   Progress quiet(false);
   const ProbeSettings<T> unused{T(0), {T(0), T(0)}};
-  StageRunner<M, T> runner(sim, std::stoul(sample_text), unused, quiet);
+  StageRunner<T> runner(sim, std::stoul(sample_text), unused, quiet);
   const StageRecord<T> r = runner.run(stage_of(spec, start), 1);
   Series s;
   for (const auto& x : r.series) s.kinetic.push_back(bin50(x.kinetic_energy)), s.elastic.push_back(bin50(x.elastic_energy));

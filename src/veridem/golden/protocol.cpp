@@ -89,7 +89,7 @@ template <class M, class T> std::vector<std::vector<bin50>> short_run(const Syst
   Simulation<M, T> sim(widen<T>(start), make_params<M>(T(100000000), T(1), T(1) / 10), from_decimal<T>(dt_text));
   Progress quiet(false);
   const ProbeSettings<T> unused{T(0), {T(0), T(0)}};
-  StageRunner<M, T> runner(sim, short_sample_every, unused, quiet);
+  StageRunner<T> runner(sim, short_sample_every, unused, quiet);
   const StageRecord<T> r = runner.run(short_shear(), 1);
   std::vector<std::vector<bin50>> out;
   for (const auto& [name, read] : readings<T>()) {
@@ -159,7 +159,7 @@ template <class M> std::vector<std::vector<double>> replica(const System<double>
   }
   Simulation<M, double> sim(s, make_params<M>(1e8, 1.0, 0.1), std::stod(dt_text));
   Progress quiet(false);
-  StageRunner<M, double> runner(sim, 1000, ProbeSettings<double>{1e-5, {1e-6, 0.01, RelaxationMethod::fire}}, quiet);
+  StageRunner<double> runner(sim, 1000, ProbeSettings<double>{1e-5, {1e-6, 0.01, RelaxationMethod::fire}}, quiet);
   const StageRecord<double> r = runner.run(statistics_shear(), 1);
   std::vector<std::vector<double>> at(statistic_names.size());
   for (const ProbeRecord<double>& p : r.probes) {

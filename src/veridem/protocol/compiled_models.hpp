@@ -31,7 +31,7 @@ using HertzModel = Model<ContactLaw<EndAtZeroOverlap, HertzSpring>>;
 // definition, in app/run_<precision>.cpp).
 #define VERIDEM_MODEL_INSTANCES(how, M, T)                                                                             \
   how template class Simulation<M, T>;                                                                                 \
-  how template class StageRunner<M, T>;                                                                                \
+  how template class SimulationView<M, T>;                                                                             \
   how template Snapshot<T> snapshot<M, T>(const Simulation<M, T>&);                                                    \
   how template ForceBalance<T> force_balance<M, T>(const Simulation<M, T>&);                                           \
   how template RelaxationOutcome relax_to_equilibrium<M, T>(Simulation<M, T>&, const EquilibriumCriterion<T>&);        \

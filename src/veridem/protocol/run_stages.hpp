@@ -52,14 +52,14 @@ StagedRun<T> run_stages(const Scene& scene, Progress& progress, const Checkpoint
   using Clock = std::chrono::steady_clock;
   const auto interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(checkpoints.every_seconds));
   Clock::time_point due = Clock::now() + interval;
-  typename StageRunner<M, T>::AfterStepHook save;
+  typename StageRunner<T>::AfterStepHook save;
   if (checkpointable && !checkpoints.file.empty() && checkpoints.every_seconds > 0)
     save = [&](const StageRecord<T>& current, std::size_t step, std::size_t planned) {
       if (Clock::now() < due) return;
       write_checkpoint(checkpoints.file, scene, out.records, i, current, step, planned, sim.motion(), out.dt, out.k_star);
       due = Clock::now() + interval;
     };
-  StageRunner<M, T> runner(sim, scene.output.sample_every, probes, progress, save);
+  StageRunner<T> runner(sim, scene.output.sample_every, probes, progress, save);
   for (; i < scene.stages.size(); ++i) {
     try {
       if (resumed && i == resumed->stage) out.records.push_back(runner.resume(scene.stages[i], std::move(resumed->current)));
