@@ -50,6 +50,13 @@ add_library(veridem_golden_generator STATIC
   veridem/golden/generate.cpp)
 target_link_libraries(veridem_golden_generator PUBLIC veridem_core veridem_reference OpenSSL::Crypto)
 veridem_precompile(veridem_golden_generator NUMERIC)
+# The three collision files compile as one unit (docs/building.md, "Unity
+# builds"): they share the collision measurement in five precisions.  The
+# other families each define their own Spec, specs() and make_case(), so they
+# stay one unit each.
+set_target_properties(veridem_golden_generator PROPERTIES UNITY_BUILD ${VERIDEM_UNITY_BUILD} UNITY_BUILD_MODE GROUP)
+set_source_files_properties(veridem/golden/collisions.cpp veridem/golden/collision_specs.cpp
+                            veridem/golden/event_collisions.cpp PROPERTIES UNITY_GROUP collisions)
 
 # veridem reproduce carries its scenes (scenes/reproduce/<scale>/*.toml) compiled in,
 # and finds its plotting script next to itself.
