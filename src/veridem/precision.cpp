@@ -18,4 +18,6 @@ std::string to_decimal(double x) { return stream_decimal(x); }
 std::string to_decimal(long double x) { return stream_decimal(x); }
 std::string to_decimal(const float128& x) { return x.str(max_digits10<float128>(), std::ios_base::scientific); }
 std::string to_decimal(const bin50& x) { return x.str(max_digits10<bin50>(), std::ios_base::scientific); }
+
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_FROM_DECIMAL, )
 }  // namespace veridem

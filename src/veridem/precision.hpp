@@ -84,4 +84,10 @@ template <class F> decltype(auto) with_precision(Precision p, F&& f) {
 #define VERIDEM_FOR_EACH_PRECISION(MACRO, how) \
   MACRO(how, float) MACRO(how, double) MACRO(how, long double) MACRO(how, float128) MACRO(how, bin50)
 
+// from_decimal, compiled once per precision in precision.cpp: reading a
+// decimal into bin50 compiles much of Boost's arbitrary-precision integer
+// arithmetic, which would otherwise be compiled again in every file.
+#define VERIDEM_FROM_DECIMAL(how, T) how template T from_decimal<T>(const std::string&);
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_FROM_DECIMAL, extern)
+
 }  // namespace veridem

@@ -36,6 +36,14 @@ template <class Model, class T> class Simulation {
   // Continues from motion() of an earlier velocity Verlet simulation with the
   // same params and dt (the event scheme's contact set is not part of Motion).
   Simulation(Motion<T> motion, Params params, T dt);
+  // Declared here and defined below, so that files which see the explicit
+  // instantiation declaration do not compile the destructor of every member
+  // again; copying and moving stay the members' own.
+  ~Simulation();
+  Simulation(const Simulation&) = default;
+  Simulation(Simulation&&) = default;
+  Simulation& operator=(const Simulation&) = default;
+  Simulation& operator=(Simulation&&) = default;
   Motion<T> motion() const { return {s_, force_, strain_at_rate_start_, steps_at_rate_}; }
   void step();
   // Prescribed true strain rate of the box edges from now on [1/s].
@@ -164,6 +172,8 @@ Simulation<Model, T>::Simulation(Motion<T> motion, Params params, T dt)
   r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
   cells_.build(s_, r_max);
 }
+
+template <class Model, class T> Simulation<Model, T>::~Simulation() = default;
 
 template <class Model, class T> void Simulation<Model, T>::step() {
   if (scheme_ == Scheme::rk4_events) return event_step();

@@ -33,72 +33,13 @@ template <class T> class CellList {
     build(s, r_max, default_skin(r_min));
   }
 
-  void build(const System<T>& s, const T& r_max, const T& skin) {
-    const Vec3<T> L = s.box.edges();
-    check_edges(L, r_max);
-    r_max_ = r_max;
-    skin_ = skin;
-    edges_at_build_ = L;
-    const auto& x = s.particles.position;
-    const auto& r = s.particles.radius;
-    const std::size_t n = x.size();
-    fraction_at_build_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) fraction_at_build_[i] = x[i].cwiseQuotient(L);
-    grid_.bin(s, T(2 * r_max + skin));
-    // Candidates grouped by i (a counting sort), then each row sorted by j.
-    pairs_.clear();
-    grid_.for_each_nearby_pair([&](std::size_t a, std::size_t b) {
-      const std::size_t i = std::min(a, b), j = std::max(a, b);
-      const T reach = r[i] + r[j] + skin;
-      if (minimum_image(x[i], x[j], L).squaredNorm() < reach * reach) pairs_.push_back({i, j});
-    });
-    reserve_ahead(pairs_.size());
-    row_.assign(n + 1, 0);
-    for (const Pair& p : pairs_) ++row_[p.i + 1];
-    for (std::size_t i = 0; i < n; ++i) row_[i + 1] += row_[i];
-    fill_.assign(row_.begin(), row_.end() - 1);
-    partner_.resize(pairs_.size());
-    for (const Pair& p : pairs_) partner_[fill_[p.i]++] = p.j;
-    for (std::size_t i = 0; i < n; ++i) std::sort(partner_.begin() + row_[i], partner_.begin() + row_[i + 1]);
-    ++builds_;
-  }
+  void build(const System<T>& s, const T& r_max, const T& skin);
 
   // Rebuilds if a pair outside the list might now touch (partition/skin.hpp).
-  void update(const System<T>& s) {
-    check_edges(s.box.edges(), r_max_);
-    if (!still_valid(s)) build(s, r_max_, skin_);
-  }
+  void update(const System<T>& s);
 
   // True while no pair outside the list can be in contact in s.
-  bool still_valid(const System<T>& s) const {
-    using std::sqrt;
-    const Vec3<T> L = s.box.edges();
-    const Vec3<T> inverse_L(1 / L[0], 1 / L[1], 1 / L[2]);
-    T lambda_min = L[0] / edges_at_build_[0];
-    for (int k = 1; k < 3; ++k) lambda_min = std::min(lambda_min, T(L[k] / edges_at_build_[k]));
-    const T budget = skin_budget(skin_, lambda_min, r_max_, skin_rounding(L.maxCoeff(), skin_, r_max_));
-    if (!(budget > 0)) return false;
-    // q1 >= q2: the two largest squared displacements since the build, at the current scale.
-    T q1 = 0, q2 = 0;
-    const auto& x = s.particles.position;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      Vec3<T> d;
-      for (int k = 0; k < 3; ++k) {
-        T du = x[i][k] * inverse_L[k] - fraction_at_build_[i][k];
-        if (du > T(1) / 2) du -= 1;  // nearest image: the particle crossed the boundary
-        else if (du < -T(1) / 2) du += 1;
-        d[k] = du * L[k];
-      }
-      const T q = d.squaredNorm();
-      if (q > q1) {
-        q2 = q1;
-        q1 = q;
-      } else if (q > q2) {
-        q2 = q;
-      }
-    }
-    return sqrt(q1) + sqrt(q2) < budget;
-  }
+  bool still_valid(const System<T>& s) const;
 
   // Calls visit(i, j, l) for every overlapping pair i < j, with l the
   // minimum image of x_j - x_i (the contract of all_pairs.hpp), in the order
@@ -138,13 +79,7 @@ template <class T> class CellList {
     partner_.reserve(room);
   }
 
-  static void check_edges(const Vec3<T>& L, const T& r_max) {
-    for (int k = 0; k < 3; ++k)
-      if (!(L[k] > 4 * r_max))
-        throw std::runtime_error("box edge " + std::to_string(k) + " (" + to_decimal(L[k]) +
-                                 " m) is no longer than twice the largest contact distance 4 r_max = " +
-                                 to_decimal(T(4 * r_max)) + " m: minimum images would be ambiguous; use more particles");
-  }
+  static void check_edges(const Vec3<T>& L, const T& r_max);
 
   CellGrid<T> grid_;
   T r_max_ = 0, skin_ = 0;
@@ -155,5 +90,85 @@ template <class T> class CellList {
   std::vector<std::size_t> partner_;
   std::size_t builds_ = 0;
 };
+
+// The members other files call are defined outside the class, so that a file
+// which sees the explicit instantiation declaration below does not compile
+// them again.
+template <class T> void CellList<T>::build(const System<T>& s, const T& r_max, const T& skin) {
+  const Vec3<T> L = s.box.edges();
+  check_edges(L, r_max);
+  r_max_ = r_max;
+  skin_ = skin;
+  edges_at_build_ = L;
+  const auto& x = s.particles.position;
+  const auto& r = s.particles.radius;
+  const std::size_t n = x.size();
+  fraction_at_build_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) fraction_at_build_[i] = x[i].cwiseQuotient(L);
+  grid_.bin(s, T(2 * r_max + skin));
+  // Candidates grouped by i (a counting sort), then each row sorted by j.
+  pairs_.clear();
+  grid_.for_each_nearby_pair([&](std::size_t a, std::size_t b) {
+    const std::size_t i = std::min(a, b), j = std::max(a, b);
+    const T reach = r[i] + r[j] + skin;
+    if (minimum_image(x[i], x[j], L).squaredNorm() < reach * reach) pairs_.push_back({i, j});
+  });
+  reserve_ahead(pairs_.size());
+  row_.assign(n + 1, 0);
+  for (const Pair& p : pairs_) ++row_[p.i + 1];
+  for (std::size_t i = 0; i < n; ++i) row_[i + 1] += row_[i];
+  fill_.assign(row_.begin(), row_.end() - 1);
+  partner_.resize(pairs_.size());
+  for (const Pair& p : pairs_) partner_[fill_[p.i]++] = p.j;
+  for (std::size_t i = 0; i < n; ++i) std::sort(partner_.begin() + row_[i], partner_.begin() + row_[i + 1]);
+  ++builds_;
+}
+
+template <class T> void CellList<T>::update(const System<T>& s) {
+  check_edges(s.box.edges(), r_max_);
+  if (!still_valid(s)) build(s, r_max_, skin_);
+}
+
+template <class T> bool CellList<T>::still_valid(const System<T>& s) const {
+  using std::sqrt;
+  const Vec3<T> L = s.box.edges();
+  const Vec3<T> inverse_L(1 / L[0], 1 / L[1], 1 / L[2]);
+  T lambda_min = L[0] / edges_at_build_[0];
+  for (int k = 1; k < 3; ++k) lambda_min = std::min(lambda_min, T(L[k] / edges_at_build_[k]));
+  const T budget = skin_budget(skin_, lambda_min, r_max_, skin_rounding(L.maxCoeff(), skin_, r_max_));
+  if (!(budget > 0)) return false;
+  // q1 >= q2: the two largest squared displacements since the build, at the current scale.
+  T q1 = 0, q2 = 0;
+  const auto& x = s.particles.position;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    Vec3<T> d;
+    for (int k = 0; k < 3; ++k) {
+      T du = x[i][k] * inverse_L[k] - fraction_at_build_[i][k];
+      if (du > T(1) / 2) du -= 1;  // nearest image: the particle crossed the boundary
+      else if (du < -T(1) / 2) du += 1;
+      d[k] = du * L[k];
+    }
+    const T q = d.squaredNorm();
+    if (q > q1) {
+      q2 = q1;
+      q1 = q;
+    } else if (q > q2) {
+      q2 = q;
+    }
+  }
+  return sqrt(q1) + sqrt(q2) < budget;
+}
+
+template <class T> void CellList<T>::check_edges(const Vec3<T>& L, const T& r_max) {
+  for (int k = 0; k < 3; ++k)
+    if (!(L[k] > 4 * r_max))
+      throw std::runtime_error("box edge " + std::to_string(k) + " (" + to_decimal(L[k]) +
+                               " m) is no longer than twice the largest contact distance 4 r_max = " +
+                               to_decimal(T(4 * r_max)) + " m: minimum images would be ambiguous; use more particles");
+}
+
+// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+#define VERIDEM_CELL_LIST(how, T) how template class CellList<T>;
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_CELL_LIST, extern)
 
 }  // namespace veridem

@@ -33,4 +33,8 @@ template <class T> System<T> collision_system(const CollisionSetup<T>& c) {
   return s;
 }
 
+// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+#define VERIDEM_COLLISION_SYSTEM(how, T) how template System<T> collision_system<T>(const CollisionSetup<T>&);
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_COLLISION_SYSTEM, extern)
+
 }  // namespace veridem

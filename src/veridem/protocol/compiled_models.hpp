@@ -13,9 +13,11 @@
 #include "veridem/contact/effects/linear_spring.hpp"
 #include "veridem/contact/effects/normal_dashpot.hpp"
 #include "veridem/contact/model.hpp"
+#include "veridem/contact/model_parameters.hpp"
 #include "veridem/moduli/linear_response.hpp"
 #include "veridem/moduli/probe.hpp"
 #include "veridem/observables/snapshot.hpp"
+#include "veridem/protocol/collision.hpp"
 #include "veridem/protocol/stages.hpp"
 
 namespace veridem {
@@ -39,7 +41,14 @@ using HertzModel = Model<ContactLaw<EndAtZeroOverlap, HertzSpring>>;
                                                  const ProbeSettings<T>&);                                             \
   how template LinearResponse<T> linear_response<M, T>(const System<T>&, const CellList<T>&,                           \
                                                        const typename M::template Params<T>&, bool);                   \
-  how template Moduli<T> hessian_moduli<M, T>(const System<T>&, const CellList<T>&, const typename M::template Params<T>&);
+  how template Moduli<T> hessian_moduli<M, T>(const System<T>&, const CellList<T>&, const typename M::template Params<T>&); \
+  how template ContactNetwork<T> contact_network<M, T>(const System<T>&, const CellList<T>&,                           \
+                                                       const typename M::template Params<T>&);                         \
+  how template typename M::template Params<T> make_params<M, T>(const T&, const T&, const T&);                          \
+  how template CollisionMeasurement<T> measure_collision<M, T>(const CollisionSetup<T>&,                               \
+                                                               const typename M::template Params<T>&, const T&);       \
+  how template CollisionMeasurement<T> measure_collision_by_events<M, T>(const CollisionSetup<T>&,                     \
+                                                                         const typename M::template Params<T>&, const T&);
 
 #define VERIDEM_MODELS_IN(how, T)                             \
   VERIDEM_MODEL_INSTANCES(how, SpringModel, T)                \
