@@ -14,7 +14,7 @@ add_executable(hard_tests
   test_near_jamming.cpp)
 target_include_directories(hard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hard_tests PRIVATE veridem_core veridem_reference rapidcheck GTest::gtest_main)
-veridem_precompile(hard_tests PROPERTIES)
+veridem_precompile(hard_tests TESTS)
 # LongUndampedRun.TenMillionSteps* is the slow version (label slow, below).
 gtest_discover_tests(hard_tests PROPERTIES LABELS default TEST_FILTER "-*TenMillionSteps*" DISCOVERY_TIMEOUT 60)
 add_test(NAME hard_long_undamped_run_ten_million_steps

@@ -5,7 +5,7 @@ function(veridem_moduli_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
-  veridem_precompile(${name} PROPERTIES)
+  veridem_precompile(${name} TESTS)
   gtest_discover_tests(${name} PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100"
                        DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -15,6 +15,6 @@ add_executable(physics_tests
   test_snapshot.cpp)
 target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(physics_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
-veridem_precompile(physics_tests PROPERTIES)
+veridem_precompile(physics_tests TESTS)
 gtest_discover_tests(physics_tests PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100"
                      DISCOVERY_TIMEOUT 60)

@@ -16,7 +16,7 @@ add_executable(unit_tests
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(unit_tests PRIVATE VERIDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(unit_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)
-veridem_precompile(unit_tests PROPERTIES)
+veridem_precompile(unit_tests TESTS)
 
 gtest_discover_tests(unit_tests PROPERTIES LABELS default ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")
 

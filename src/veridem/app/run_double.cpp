@@ -14,6 +14,8 @@ template ModuliReport measure_moduli_in<double>(const ModuliRequest&);
 VERIDEM_NETWORK_RESPONSE(, double)
 VERIDEM_WRITE_RUN(, double)
 VERIDEM_READ_STATE(, double)
+VERIDEM_READ_GOLDEN_STATE(, double)
+VERIDEM_CHECKPOINT(, double)
 VERIDEM_STARTING_POINT(, double)
 VERIDEM_RUN_STAGES(, double)
 VERIDEM_STAGE_RUNNER(, double)

@@ -14,6 +14,8 @@ template ModuliReport measure_moduli_in<float>(const ModuliRequest&);
 VERIDEM_NETWORK_RESPONSE(, float)
 VERIDEM_WRITE_RUN(, float)
 VERIDEM_READ_STATE(, float)
+VERIDEM_READ_GOLDEN_STATE(, float)
+VERIDEM_CHECKPOINT(, float)
 VERIDEM_STARTING_POINT(, float)
 VERIDEM_RUN_STAGES(, float)
 VERIDEM_STAGE_RUNNER(, float)

@@ -14,6 +14,8 @@ template ModuliReport measure_moduli_in<long double>(const ModuliRequest&);
 VERIDEM_NETWORK_RESPONSE(, long double)
 VERIDEM_WRITE_RUN(, long double)
 VERIDEM_READ_STATE(, long double)
+VERIDEM_READ_GOLDEN_STATE(, long double)
+VERIDEM_CHECKPOINT(, long double)
 VERIDEM_STARTING_POINT(, long double)
 VERIDEM_RUN_STAGES(, long double)
 VERIDEM_STAGE_RUNNER(, long double)

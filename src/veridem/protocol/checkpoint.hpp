@@ -106,4 +106,12 @@ template <class T> RunCheckpoint<T> read_checkpoint(const std::string& path, con
   return c;
 }
 
+// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+#define VERIDEM_CHECKPOINT(how, T)                                                                                   \
+  how template RunCheckpoint<T> read_checkpoint<T>(const std::string&, const Scene&);                                \
+  how template void write_checkpoint<T>(const std::string&, const Scene&, const std::vector<StageRecord<T>>&,         \
+                                        std::size_t, const StageRecord<T>&, std::size_t, std::size_t, const Motion<T>&, \
+                                        const T&, const T&);
+VERIDEM_FOR_EACH_PRECISION(VERIDEM_CHECKPOINT, extern)
+
 }  // namespace veridem
