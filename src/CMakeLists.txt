@@ -50,13 +50,17 @@ add_library(veridem_golden_generator STATIC
   veridem/golden/generate.cpp)
 target_link_libraries(veridem_golden_generator PUBLIC veridem_core veridem_reference OpenSSL::Crypto)
 veridem_precompile(veridem_golden_generator NUMERIC)
-# The three collision files compile as one unit (docs/building.md, "Unity
-# builds"): they share the collision measurement in five precisions.  The
-# other families each define their own Spec, specs() and make_case(), so they
-# stay one unit each.
+# Two unity units (docs/building.md, "Unity builds"): the three collision
+# files, which share the collision code in five precisions, and the other
+# families with what they share (each family keeps its Spec, specs() and
+# make_case() in a namespace of its own).  The writer, the manifest and the
+# driver compile per file.
 set_target_properties(veridem_golden_generator PROPERTIES UNITY_BUILD ${VERIDEM_UNITY_BUILD} UNITY_BUILD_MODE GROUP)
 set_source_files_properties(veridem/golden/collisions.cpp veridem/golden/collision_specs.cpp
                             veridem/golden/event_collisions.cpp PROPERTIES UNITY_GROUP collisions)
+set_source_files_properties(veridem/golden/packings.cpp veridem/golden/lattices.cpp veridem/golden/energy.cpp
+                            veridem/golden/moduli.cpp veridem/golden/protocol.cpp veridem/golden/prepared_state.cpp
+                            veridem/golden/scene_text.cpp PROPERTIES UNITY_GROUP families)
 
 # veridem reproduce carries its scenes (scenes/reproduce/<scale>/*.toml) compiled in,
 # and finds its plotting script next to itself.

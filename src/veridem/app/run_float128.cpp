@@ -1,7 +1,8 @@
-// The library in float128: the precision-generic entry points, and the models
-// and solver other files use by name (protocol/compiled_models.hpp,
-// moduli/linear_response.hpp), compiled here once.  One translation unit per
-// precision keeps compile time and memory per unit small (docs/building.md).
+// The library in float128: the precision-generic entry points, and everything
+// whose header declares it compiled once per precision (the VERIDEM_*
+// lines below; protocol/compiled_models.hpp for the models other files
+// use by name).  One translation unit per precision keeps compile time
+// and memory per unit small (docs/building.md).
 #include "veridem/app/collide_impl.hpp"
 #include "veridem/app/measure_impl.hpp"
 #include "veridem/protocol/compiled_models.hpp"

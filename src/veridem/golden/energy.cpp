@@ -22,7 +22,8 @@
 #include <cstdio>
 
 namespace veridem::golden {
-namespace {
+// Named, not anonymous: the families compile as one unity unit (docs/building.md).
+namespace energy_family {
 
 const std::string dt_text = "3.7252902984619140625e-9";  // 2^-28 s, about t_c/61 of the smallest pair
 const std::string sample_text = "20";
@@ -137,22 +138,22 @@ template <class M> Case make_case(const Spec& spec) {
   return c;
 }
 
-}  // namespace
+}  // namespace energy_family
 
 std::vector<std::string> energy_ids() {
   std::vector<std::string> ids;
-  for (const Spec& s : specs()) ids.push_back(s.id);
+  for (const energy_family::Spec& s : energy_family::specs()) ids.push_back(s.id);
   return ids;
 }
 
 std::vector<Case> energy_cases(const Selection& selection) {
   std::vector<Case> cases;
-  for (const Spec& s : specs()) {
+  for (const energy_family::Spec& s : energy_family::specs()) {
     if (!selection.wants(s.id)) continue;
     const std::vector<std::string> effects = s.damped ? std::vector<std::string>{"linear_spring", "normal_dashpot", "background_dissipation"}
                                                       : std::vector<std::string>{"linear_spring"};
     cases.push_back(with_model_among<SpringModel, PaperModel>(select_model(effects, "overlap").index,
-                                                              [&]<class M>() { return make_case<M>(s); }));
+                                                              [&]<class M>() { return energy_family::make_case<M>(s); }));
   }
   return cases;
 }

@@ -12,7 +12,8 @@
 #include "veridem/lattice/lattice.hpp"
 
 namespace veridem::golden {
-namespace {
+// Named, not anonymous: the families compile as one unity unit (docs/building.md).
+namespace lattice_family {
 
 const std::string k_text = "1e8", density_text = "2000", radius_text = "1e-3";
 
@@ -67,18 +68,18 @@ Case make_case(const Spec& spec) {
   return g;
 }
 
-}  // namespace
+}  // namespace lattice_family
 
 std::vector<std::string> lattice_ids() {
   std::vector<std::string> ids;
-  for (const Spec& s : specs()) ids.push_back(s.id());
+  for (const lattice_family::Spec& s : lattice_family::specs()) ids.push_back(s.id());
   return ids;
 }
 
 std::vector<Case> lattice_cases(const Selection& selection) {
   std::vector<Case> cases;
-  for (const Spec& s : specs())
-    if (selection.wants(s.id())) cases.push_back(make_case(s));
+  for (const lattice_family::Spec& s : lattice_family::specs())
+    if (selection.wants(s.id())) cases.push_back(lattice_family::make_case(s));
   return cases;
 }
 

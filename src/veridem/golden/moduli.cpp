@@ -28,7 +28,8 @@
 #include <stdexcept>
 
 namespace veridem::golden {
-namespace {
+// Named, not anonymous: the families compile as one unity unit (docs/building.md).
+namespace moduli_family {
 
 const std::string dt_text = "3.7252902984619140625e-9";  // 2^-28 s, about t_c/61 of the smallest pair
 const std::string amplitude_text = "1e-6", tau_text = "1e-10";
@@ -132,20 +133,20 @@ template <class M> Case make_case(const Spec& spec) {
   return c;
 }
 
-}  // namespace
+}  // namespace moduli_family
 
 std::vector<std::string> moduli_ids() {
   std::vector<std::string> ids;
-  for (const Spec& s : specs()) ids.push_back(s.id);
+  for (const moduli_family::Spec& s : moduli_family::specs()) ids.push_back(s.id);
   return ids;
 }
 
 std::vector<Case> moduli_cases(const Selection& selection) {
   std::vector<Case> cases;
-  for (const Spec& s : specs())
+  for (const moduli_family::Spec& s : moduli_family::specs())
     if (selection.wants(s.id))
       cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
-                                 [&]<class M>() { return make_case<M>(s); }));
+                                 [&]<class M>() { return moduli_family::make_case<M>(s); }));
   return cases;
 }
 

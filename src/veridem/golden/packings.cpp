@@ -16,7 +16,8 @@
 #include <stdexcept>
 
 namespace veridem::golden {
-namespace {
+// Named, not anonymous: the families compile as one unity unit (docs/building.md).
+namespace packing_family {
 
 const std::string k_text = "1e8", density_text = "2000";
 
@@ -177,18 +178,18 @@ Case make_case(const Spec& spec) {
   return c;
 }
 
-}  // namespace
+}  // namespace packing_family
 
 std::vector<std::string> packing_ids() {
   std::vector<std::string> ids;
-  for (const Spec& s : specs()) ids.push_back(s.id);
+  for (const packing_family::Spec& s : packing_family::specs()) ids.push_back(s.id);
   return ids;
 }
 
 std::vector<Case> packing_cases(const Selection& selection) {
   std::vector<Case> cases;
-  for (const Spec& s : specs())
-    if (selection.wants(s.id)) cases.push_back(make_case(s));
+  for (const packing_family::Spec& s : packing_family::specs())
+    if (selection.wants(s.id)) cases.push_back(packing_family::make_case(s));
   return cases;
 }
 

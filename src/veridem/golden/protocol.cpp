@@ -33,7 +33,8 @@
 #include <functional>
 
 namespace veridem::golden {
-namespace {
+// Named, not anonymous: the families compile as one unity unit (docs/building.md).
+namespace protocol_family {
 
 const std::string short_id = "protocol-shear-short-horizon", statistics_id = "protocol-shear-statistics";
 const std::string dt_text = "3.7252902984619140625e-9";  // 2^-28 s, about t_c/61 of the smallest pair
@@ -228,18 +229,18 @@ template <class M> Case statistics_case() {
   return c;
 }
 
-}  // namespace
+}  // namespace protocol_family
 
-std::vector<std::string> protocol_ids() { return {short_id, statistics_id}; }
+std::vector<std::string> protocol_ids() { return {protocol_family::short_id, protocol_family::statistics_id}; }
 
 std::vector<Case> protocol_cases(const Selection& selection) {
   std::vector<Case> cases;
-  if (selection.wants(short_id))
+  if (selection.wants(protocol_family::short_id))
     cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
-                               [&]<class M>() { return short_horizon_case<M>(); }));
-  if (selection.wants(statistics_id))
+                               [&]<class M>() { return protocol_family::short_horizon_case<M>(); }));
+  if (selection.wants(protocol_family::statistics_id))
     cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
-                               [&]<class M>() { return statistics_case<M>(); }));
+                               [&]<class M>() { return protocol_family::statistics_case<M>(); }));
   return cases;
 }
 
