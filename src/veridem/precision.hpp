@@ -84,9 +84,10 @@ template <class F> decltype(auto) with_precision(Precision p, F&& f) {
 #define VERIDEM_FOR_EACH_PRECISION(MACRO, how) \
   MACRO(how, float) MACRO(how, double) MACRO(how, long double) MACRO(how, float128) MACRO(how, bin50)
 
-// from_decimal, compiled once per precision in precision.cpp: reading a
-// decimal into bin50 compiles much of Boost's arbitrary-precision integer
-// arithmetic, which would otherwise be compiled again in every file.
+// from_decimal, compiled once per precision in precision.cpp.  (Boost's own
+// decimal reading and writing for bin50 is still compiled in nearly every
+// file: its inline code is used through bin50's constructors, str() and
+// numeric_limits, which no declaration here can keep out; docs/building.md.)
 #define VERIDEM_FROM_DECIMAL(how, T) how template T from_decimal<T>(const std::string&);
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_FROM_DECIMAL, extern)
 
