@@ -175,6 +175,31 @@ TEST(SkinCriterion, BudgetIsTheSkinWithoutStrainAndShrinksWithIt) {
   EXPECT_EQ(skin_budget(s, 1.5, r_max, 0.0), 1.5 * s);  // expansion only separates pairs
 }
 
+// Two spheres of radius r_max, 2 r_max + s/2 apart along x in a 20 mm box:
+// within the list's reach, so a candidate.  Cells 2 r_max + s wide (9 along
+// x, 2.22 mm) put them in adjacent cells; cells only 2 r_max wide (10, of
+// exactly 2 mm) would put them two cells apart (x = 1.95 and 4.05 mm), where
+// the stencil does not look.  Then both move 0.06 mm towards each other:
+// they touch, the skin criterion (0.12 mm of 0.2) keeps the list, and the
+// list must find the contact.
+TEST(NeighbourList, HoldsAPairWithinTheSkinThatCellsOfOneContactWidthWouldSeparate) {
+  Pair p;
+  p.s.box.reference_edges = Vec3<double>(20e-3, 20e-3, 20e-3);
+  p.s.particles.radius = {p.r_max, p.r_max};
+  p.s.particles.position = {Vec3<double>(1.95e-3, 10e-3, 10e-3), Vec3<double>(4.05e-3, 10e-3, 10e-3)};
+  p.s.particles.velocity.assign(2, Vec3<double>::Zero());
+  p.s.particles.mass = {1, 1};
+  p.cells.build(p.s, p.r_max, p.skin);
+  EXPECT_EQ(p.cells.candidates(), 1u);
+  p.s.particles.position[0].x() += 0.06e-3;
+  p.s.particles.position[1].x() -= 0.06e-3;
+  ASSERT_TRUE(touching(p.s));
+  ASSERT_TRUE(p.cells.still_valid(p.s));
+  std::size_t found = 0;
+  p.cells.for_each_overlapping_pair(p.s, [&](std::size_t, std::size_t, const Vec3<double>&) { ++found; });
+  EXPECT_EQ(found, 1u);
+}
+
 TEST(SkinCriterion, ACrossingOfThePeriodicBoundaryIsNotADisplacement) {
   Pair p = pair_just_outside_the_list();
   p.s.particles.position[0].x() = 1e-9;  // 1 nm inside the lower face
