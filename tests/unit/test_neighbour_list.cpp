@@ -127,15 +127,22 @@ struct Pair {
   double r_max = 1e-3, skin = 0.2e-3;
 };
 
-Pair pair_just_outside_the_list() {
+// The two spheres at rest at x = x0 and x1 (y = z = 10 mm) in a 20 mm box,
+// with the list built.
+Pair pair_at(double x0, double x1) {
   Pair p;
-  const double L = 20e-3, gap = 2 * p.r_max + p.skin * (1 + 1e-9);
-  p.s.box.reference_edges = Vec3<double>(L, L, L);
+  p.s.box.reference_edges = Vec3<double>(20e-3, 20e-3, 20e-3);
   p.s.particles.radius = {p.r_max, p.r_max};
-  p.s.particles.position = {Vec3<double>(5e-3, 10e-3, 10e-3), Vec3<double>(5e-3 + gap, 10e-3, 10e-3)};
+  p.s.particles.position = {Vec3<double>(x0, 10e-3, 10e-3), Vec3<double>(x1, 10e-3, 10e-3)};
   p.s.particles.velocity.assign(2, Vec3<double>::Zero());
   p.s.particles.mass = {1, 1};
   p.cells.build(p.s, p.r_max, p.skin);
+  return p;
+}
+
+Pair pair_just_outside_the_list() {
+  const Pair shape;
+  Pair p = pair_at(5e-3, 5e-3 + 2 * shape.r_max + shape.skin * (1 + 1e-9));
   EXPECT_EQ(p.cells.candidates(), 0u);
   return p;
 }
@@ -183,13 +190,7 @@ TEST(SkinCriterion, BudgetIsTheSkinWithoutStrainAndShrinksWithIt) {
 // they touch, the skin criterion (0.12 mm of 0.2) keeps the list, and the
 // list must find the contact.
 TEST(NeighbourList, HoldsAPairWithinTheSkinThatCellsOfOneContactWidthWouldSeparate) {
-  Pair p;
-  p.s.box.reference_edges = Vec3<double>(20e-3, 20e-3, 20e-3);
-  p.s.particles.radius = {p.r_max, p.r_max};
-  p.s.particles.position = {Vec3<double>(1.95e-3, 10e-3, 10e-3), Vec3<double>(4.05e-3, 10e-3, 10e-3)};
-  p.s.particles.velocity.assign(2, Vec3<double>::Zero());
-  p.s.particles.mass = {1, 1};
-  p.cells.build(p.s, p.r_max, p.skin);
+  Pair p = pair_at(1.95e-3, 4.05e-3);
   EXPECT_EQ(p.cells.candidates(), 1u);
   p.s.particles.position[0].x() += 0.06e-3;
   p.s.particles.position[1].x() -= 0.06e-3;
