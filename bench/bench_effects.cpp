@@ -55,8 +55,7 @@ template <std::size_t Index> void Registry(benchmark::State& state) {
   });
 }
 
-// The spring-only force written out by hand: no effects, no registry, in
-// the list's summation of pair forces that compute_forces uses.
+// The spring-only force loop written out by hand: no effects, no registry.
 void Handwritten_spring(benchmark::State& state) {
   const System<double>& s = packing();
   CellList<double> cells;
@@ -64,13 +63,13 @@ void Handwritten_spring(benchmark::State& state) {
   std::vector<Vec3<double>> force;
   const double k = 1e8;
   for (auto _ : state) {
-    cells.sum_pair_vectors<false>(
-        s,
-        [&](const System<double>& in_slots, std::size_t a, std::size_t b, const Vec3<double>& l) -> Vec3<double> {
-          const double distance = std::sqrt(l.squaredNorm());
-          return (k * (in_slots.particles.radius[a] + in_slots.particles.radius[b] - distance)) * (l / distance);
-        },
-        force);
+    force.assign(s.particles.size(), Vec3<double>::Zero());
+    cells.for_each_overlapping_pair(s, [&](std::size_t i, std::size_t j, const Vec3<double>& l) {
+      const double distance = std::sqrt(l.squaredNorm());
+      const Vec3<double> f = (k * (s.particles.radius[i] + s.particles.radius[j] - distance)) * (l / distance);
+      force[i] -= f;
+      force[j] += f;
+    });
     benchmark::DoNotOptimize(force.data());
   }
 }

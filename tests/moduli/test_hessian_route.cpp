@@ -176,7 +176,7 @@ template <class T>
 ProbeChange<T> change(const System<T>& s, const Vec3<T>& direction, const std::vector<Vec3<T>>& u, const T& h) {
   const auto p = spring_params<T>();
   const System<T> moved = probed(s, direction, u, h);
-  CellList<T> cells0 = cells_of(s), cells = cells_of(moved);
+  const CellList<T> cells0 = cells_of(s), cells = cells_of(moved);
   std::vector<Vec3<T>> f0, f;
   compute_forces<Spring>(s, cells0, p, f0);
   compute_forces<Spring>(moved, cells, p, f);

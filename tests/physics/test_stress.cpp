@@ -144,7 +144,7 @@ template <class T> void check_forces_sum_to_zero(const testing::SystemRecipe& re
   const System<T> s = testing::build_system<T>(recipe);
   testing::classify_contacts(s);
   const auto p = paper_params<M, T>();
-  CellList<T> cells = cells_of(s);
+  const CellList<T> cells = cells_of(s);
   std::vector<Vec3<T>> force;
   compute_forces<M>(s, cells, p, force);
   const ContactScale<T> scale = contact_scale<M>(s, cells, p);

@@ -1,6 +1,5 @@
 add_executable(unit_tests
   test_partition.cpp
-  test_force_sum.cpp
   test_neighbour_list.cpp
   test_scene_errors.cpp
   test_exact_storage.cpp

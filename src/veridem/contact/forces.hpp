@@ -44,27 +44,20 @@ struct KeepEveryContact {
 // Total force on every particle: contact forces plus body effects.  Returns
 // the deepest overlap (0 without contacts), which the run guard screens
 // (integrate/velocity_verlet.hpp).  `keep(i, j, geometry)` may drop a
-// contact before its force is applied; it must not depend on the order in
-// which the contacts are visited.  The contact forces are summed by the
-// neighbour list (CellList::sum_pair_vectors): visited cell by cell, summed
-// in the order of for_each_contact, so every force is the one the plain loop
-//   force[i] -= f_n n;  force[j] += f_n n   over for_each_contact
-// gives, bit for bit (tests/unit/test_force_sum.cpp).
+// contact before its force is applied.
 template <class Model, class T, class Keep = KeepEveryContact>
-T compute_forces(const System<T>& s, CellList<T>& cells, const typename Model::template Params<T>& p,
+T compute_forces(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p,
                  std::vector<Vec3<T>>& force, Keep keep = {}) {
-  using Law = typename Model::contact_law;
   T deepest = 0;
-  cells.template sum_pair_vectors<Law::reads_overlap_rate>(
-      s,
-      [&](const System<T>& in_slots, std::size_t a, std::size_t b, const Vec3<T>& l) -> Vec3<T> {
-        const PairGeometry<T> g = law_geometry<Law>(in_slots, a, b, l);
-        const T f_n = Law::normal_force(g, p.contact);
-        if (!keep(cells.particle_in_slot(a), cells.particle_in_slot(b), g)) return Vec3<T>::Zero();
-        if (g.overlap > deepest) deepest = g.overlap;
-        return f_n * g.normal;
-      },
-      force);
+  force.assign(s.particles.size(), Vec3<T>::Zero());
+  for_each_contact<Model>(s, cells, p, [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
+                                          const T& f_n) {
+    if (!keep(i, j, g)) return;
+    const Vec3<T> f = f_n * g.normal;
+    force[i] -= f;
+    force[j] += f;
+    if (g.overlap > deepest) deepest = g.overlap;
+  });
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     Model::add_body_forces(force[i], s.particles.velocity[i], p);
   return deepest;

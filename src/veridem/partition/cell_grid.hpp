@@ -25,10 +25,6 @@ template <class T> class CellGrid {
   // Bins the particles of s into cells at least `width` wide.
   void bin(const System<T>& s, const T& width);
 
-  // The particles cell by cell (cells in index order, x fastest; each cell's
-  // members in ascending index): neighbours in space close in this order.
-  const std::vector<std::size_t>& particles_by_cell() const { return members_; }
-
   // Calls visit(a, b) once for every unordered pair of particles in the same
   // or adjacent cells, in a deterministic order (cells in index order).
   template <class Visit> void for_each_nearby_pair(Visit&& visit) const {

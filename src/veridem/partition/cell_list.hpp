@@ -9,19 +9,9 @@
 // precision, exactly as partition/all_pairs.hpp decides them, and visited in
 // its order (i ascending, then j): the contact set, the branch vectors and
 // the visiting order equal the all-pairs search bit for bit, for the state
-// of the last build() or update().
-//
-// The force loop visits the pairs in another order, the particles' order in
-// the cells (sum_pair_vectors): neighbours in space are then visited one
-// after another, whatever the order of the particles in memory (a generated
-// packing's is random), so what a step reads stays in the cache.  Each pair's
-// vector is kept, and each particle's sum is then made over its partners in
-// ascending order, the order in which the all-pairs visiting order adds them:
-// the sums are the same bit for bit (docs/model.md, "Pair search").
-//
-// Buffers are reused with room ahead of need (reserve_ahead): a rebuild
-// allocates only when its list is more than a quarter longer than the list
-// of the last rebuild that did.
+// of the last build() or update().  Buffers are reused with room ahead of
+// need (reserve_ahead): a rebuild allocates only when its list is more than
+// a quarter longer than the list of the last rebuild that did.
 #pragma once
 
 #include "veridem/partition/cell_grid.hpp"
@@ -31,7 +21,6 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace veridem {
@@ -59,61 +48,15 @@ template <class T> class CellList {
     const Vec3<T> L = s.box.edges();
     const auto& x = s.particles.position;
     const auto& r = s.particles.radius;
-    for (std::size_t i = 0; i < slot_of_.size(); ++i) {
-      const std::size_t a = slot_of_[i];
-      for (std::size_t q = row_[a]; q < row_[a + 1]; ++q) {
-        const std::size_t j = partner_[q];
+    for (std::size_t i = 0; i + 1 < row_.size(); ++i) {
+      for (std::size_t m = row_[i]; m < row_[i + 1]; ++m) {
+        const std::size_t j = partner_[m];
         const Vec3<T> l = minimum_image(x[i], x[j], L);
         const T reach = r[i] + r[j];
         if (l.squaredNorm() < reach * reach) visit(i, j, l);
       }
     }
   }
-
-  // total[m] = sum over m's overlapping pairs of +v(k, m) for partners
-  // k < m and -v(m, j) for partners j > m, where v(i, j) is the vector of
-  // pair i < j (for a force: the force on j; i gets its opposite).  The sum
-  // runs over the partners in ascending order, which is the order in which
-  // `total[i] -= v; total[j] += v` over for_each_overlapping_pair adds them,
-  // so the totals are the same bit for bit.  The pairs themselves are visited
-  // cell by cell, each once, on a copy of the particles in the cells' order
-  // (positions, radii and, if `with_velocities`, velocities): v is called as
-  // v(copy, a, b, l) with a, b the slots of i and j in the copy
-  // (particle_in_slot(a) == i) and l the minimum image of x_j - x_i.  A pair
-  // not in contact counts as +0, which leaves a sum unchanged: a sum that
-  // starts at +0 never becomes -0, and x + 0 = x - 0 = x for every other x.
-  // s must be the system of the last build or update.
-  template <bool with_velocities, class PairVector>
-  void sum_pair_vectors(const System<T>& s, PairVector&& v, std::vector<Vec3<T>>& total) {
-    const std::size_t n = particle_in_slot_.size();
-    in_slots_.box = s.box;
-    for (std::size_t a = 0; a < n; ++a) in_slots_.particles.position[a] = s.particles.position[particle_in_slot_[a]];
-    if constexpr (with_velocities) {
-      in_slots_.particles.velocity.resize(n);
-      for (std::size_t a = 0; a < n; ++a) in_slots_.particles.velocity[a] = s.particles.velocity[particle_in_slot_[a]];
-    }
-    const Vec3<T> L = s.box.edges();
-    const auto& x = in_slots_.particles.position;
-    const auto& r = in_slots_.particles.radius;
-    pair_vector_.resize(partner_.size());
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t q = row_[a]; q < row_[a + 1]; ++q) {
-        const std::size_t b = partner_slot_[q];
-        const Vec3<T> l = minimum_image(x[a], x[b], L);
-        const T reach = r[a] + r[b];
-        pair_vector_[q] = l.squaredNorm() < reach * reach ? Vec3<T>(v(std::as_const(in_slots_), a, b, l)) : Vec3<T>::Zero();
-      }
-    }
-    total.resize(n);
-    for (std::size_t a = 0; a < n; ++a) {
-      Vec3<T> sum = Vec3<T>::Zero();
-      for (std::size_t p = incoming_row_[a]; p < incoming_row_[a + 1]; ++p) sum += pair_vector_[incoming_[p]];
-      for (std::size_t q = row_[a]; q < row_[a + 1]; ++q) sum -= pair_vector_[q];
-      total[particle_in_slot_[a]] = sum;
-    }
-  }
-
-  std::size_t particle_in_slot(std::size_t a) const { return particle_in_slot_[a]; }
 
   std::size_t builds() const { return builds_; }        // full builds so far
   std::size_t candidates() const { return partner_.size(); }  // pairs in the list
@@ -134,9 +77,6 @@ template <class T> class CellList {
     const std::size_t room = pairs + pairs / 4;
     pairs_.reserve(room);
     partner_.reserve(room);
-    partner_slot_.reserve(room);
-    incoming_.reserve(room);
-    pair_vector_.reserve(room);
   }
 
   static void check_edges(const Vec3<T>& L, const T& r_max);
@@ -145,19 +85,9 @@ template <class T> class CellList {
   T r_max_ = 0, skin_ = 0;
   Vec3<T> edges_at_build_;
   std::vector<Vec3<T>> fraction_at_build_;  // x / L at the build
-  std::vector<Pair> pairs_;  // scratch of build()
-  std::vector<std::size_t> fill_;  // scratch of build()
-  // Slot a holds particle particle_in_slot_[a] (the cells' order), particle i
-  // is in slot slot_of_[i].  Rows are kept by slot:
-  std::vector<std::size_t> particle_in_slot_, slot_of_;
-  std::vector<std::size_t> row_;      // partners j > i of the particle in slot a: partner_[row_[a] .. row_[a+1])
-  std::vector<std::size_t> partner_;  // ascending within each row
-  std::vector<std::size_t> partner_slot_;  // slot of partner_[q]
-  // The pairs (k, m), k < m, of the particle m in slot a, as positions in
-  // partner_: incoming_[incoming_row_[a] .. incoming_row_[a+1]), ascending k.
-  std::vector<std::size_t> incoming_row_, incoming_;
-  std::vector<Vec3<T>> pair_vector_;  // scratch of sum_pair_vectors(), by position in partner_
-  System<T> in_slots_;  // scratch of sum_pair_vectors(): the particles in slot order (radii set by build())
+  std::vector<Pair> pairs_;              // scratch of build()
+  std::vector<std::size_t> row_, fill_;  // partners of i: partner_[row_[i] .. row_[i+1])
+  std::vector<std::size_t> partner_;
   std::size_t builds_ = 0;
 };
 
@@ -176,13 +106,7 @@ template <class T> void CellList<T>::build(const System<T>& s, const T& r_max, c
   fraction_at_build_.resize(n);
   for (std::size_t i = 0; i < n; ++i) fraction_at_build_[i] = x[i].cwiseQuotient(L);
   grid_.bin(s, T(2 * r_max + skin));
-  particle_in_slot_ = grid_.particles_by_cell();
-  slot_of_.resize(n);
-  for (std::size_t a = 0; a < n; ++a) slot_of_[particle_in_slot_[a]] = a;
-  in_slots_.particles.position.resize(n);
-  in_slots_.particles.radius.resize(n);
-  for (std::size_t a = 0; a < n; ++a) in_slots_.particles.radius[a] = r[particle_in_slot_[a]];
-  // Candidates grouped by the slot of i (a counting sort), then each row sorted by j.
+  // Candidates grouped by i (a counting sort), then each row sorted by j.
   pairs_.clear();
   grid_.for_each_nearby_pair([&](std::size_t a, std::size_t b) {
     const std::size_t i = std::min(a, b), j = std::max(a, b);
@@ -191,22 +115,12 @@ template <class T> void CellList<T>::build(const System<T>& s, const T& r_max, c
   });
   reserve_ahead(pairs_.size());
   row_.assign(n + 1, 0);
-  for (const Pair& p : pairs_) ++row_[slot_of_[p.i] + 1];
-  for (std::size_t a = 0; a < n; ++a) row_[a + 1] += row_[a];
+  for (const Pair& p : pairs_) ++row_[p.i + 1];
+  for (std::size_t i = 0; i < n; ++i) row_[i + 1] += row_[i];
   fill_.assign(row_.begin(), row_.end() - 1);
   partner_.resize(pairs_.size());
-  for (const Pair& p : pairs_) partner_[fill_[slot_of_[p.i]]++] = p.j;
-  for (std::size_t a = 0; a < n; ++a) std::sort(partner_.begin() + row_[a], partner_.begin() + row_[a + 1]);
-  partner_slot_.resize(partner_.size());
-  for (std::size_t q = 0; q < partner_.size(); ++q) partner_slot_[q] = slot_of_[partner_[q]];
-  // Each pair (k, m) also in m's incoming list; visiting k ascending leaves each list ascending.
-  incoming_row_.assign(n + 1, 0);
-  for (const std::size_t m : partner_) ++incoming_row_[slot_of_[m] + 1];
-  for (std::size_t a = 0; a < n; ++a) incoming_row_[a + 1] += incoming_row_[a];
-  fill_.assign(incoming_row_.begin(), incoming_row_.end() - 1);
-  incoming_.resize(partner_.size());
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t q = row_[slot_of_[k]]; q < row_[slot_of_[k] + 1]; ++q) incoming_[fill_[slot_of_[partner_[q]]]++] = q;
+  for (const Pair& p : pairs_) partner_[fill_[p.i]++] = p.j;
+  for (std::size_t i = 0; i < n; ++i) std::sort(partner_.begin() + row_[i], partner_.begin() + row_[i + 1]);
   ++builds_;
 }
 
