@@ -61,6 +61,16 @@ template <class M, class T> void steps(benchmark::State& state, const System<T>&
   state.counters["candidates_per_particle"] = double(sim.cells().candidates()) / n;
 }
 
+// One build of the neighbour list of s in T: what a rebuild costs (a step
+// rebuilds about once in 50 on the 9261 packing; Steps/<T> includes that
+// share only when it runs that many steps).
+template <class T> void list_build(benchmark::State& state, const System<T>& s) {
+  CellList<T> cells;
+  const T r_max = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
+  for (auto _ : state) cells.build(s, r_max);
+  state.counters["candidates_per_particle"] = double(cells.candidates()) / double(s.particles.size());
+}
+
 // The packing tiled n x n x n: the same local structure at n^3 times the size.
 System<double> tiled(const System<double>& s, int n) {
   System<double> out;
@@ -153,6 +163,10 @@ template <class T> void register_precision(const std::string& file) {
   benchmark::RegisterBenchmark(("Steps/" + name).c_str(), [file](benchmark::State& st) {
     static const System<T> s = read_state<T>(file);
     steps<Paper, T>(st, s);
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("ListBuild/" + name).c_str(), [file](benchmark::State& st) {
+    static const System<T> s = read_state<T>(file);
+    list_build<T>(st, s);
   })->Unit(benchmark::kMillisecond);
   for (const bool dashpot : {false, true})
     benchmark::RegisterBenchmark(((dashpot ? "BareKernelPaper/" : "BareKernel/") + name).c_str(), [file, dashpot](benchmark::State& st) {

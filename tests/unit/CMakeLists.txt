@@ -1,6 +1,7 @@
 add_executable(unit_tests
   test_partition.cpp
   test_neighbour_list.cpp
+  test_wide_screen.cpp
   test_scene_errors.cpp
   test_exact_storage.cpp
   test_registry.cpp

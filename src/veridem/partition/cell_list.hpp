@@ -9,7 +9,17 @@
 // precision, exactly as partition/all_pairs.hpp decides them, and visited in
 // its order (i ascending, then j): the contact set, the branch vectors and
 // the visiting order equal the all-pairs search bit for bit, for the state
-// of the last build() or update().  Buffers are reused with room ahead of
+// of the last build() or update().
+//
+// For the types wider than double, whose arithmetic costs 5 to 800 times
+// double's (docs/performance.md), the list's own arithmetic is done in
+// double: the screening of candidates in build() and the displacements of
+// the rebuild criterion, each with a margin for the rounding to double.  So
+// the list holds every pair the wide type would list (and at most a few
+// more, within about 10^-16 m of the shell), and rebuilds no later than the
+// wide type's criterion would.  The contacts are still decided in the run's
+// precision every step; a list that holds more pairs, or is rebuilt
+// earlier, changes no contact, no force and no bit of a run.  Buffers are reused with room ahead of
 // need (reserve_ahead): a rebuild allocates only when its list is more than
 // a quarter longer than the list of the last rebuild that did.
 #pragma once
@@ -19,13 +29,19 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace veridem {
 
 template <class T> class CellList {
+  // The type of the list's own arithmetic (see above).
+  using Screen = std::conditional_t<(std::numeric_limits<T>::digits > std::numeric_limits<double>::digits), double, T>;
+  static constexpr bool screened_in_double = !std::is_same_v<Screen, T>;
+
  public:
   // Builds the list for s with the default skin; r_max is the largest radius.
   void build(const System<T>& s, const T& r_max) {
@@ -81,10 +97,32 @@ template <class T> class CellList {
 
   static void check_edges(const Vec3<T>& L, const T& r_max);
 
+  // The positions and radii the list's arithmetic reads: T's own, or for
+  // the wide types a copy rounded to double.
+  const std::vector<Vec3<Screen>>& screen_positions(const System<T>& s) {
+    if constexpr (!screened_in_double) return s.particles.position;
+    else {
+      screen_position_.resize(s.particles.size());
+      for (std::size_t i = 0; i < s.particles.size(); ++i) screen_position_[i] = s.particles.position[i].template cast<double>();
+      return screen_position_;
+    }
+  }
+  const std::vector<Screen>& screen_radii(const System<T>& s) {
+    if constexpr (!screened_in_double) return s.particles.radius;
+    else {
+      screen_radius_.resize(s.particles.size());
+      for (std::size_t i = 0; i < s.particles.size(); ++i) screen_radius_[i] = static_cast<double>(s.particles.radius[i]);
+      return screen_radius_;
+    }
+  }
+
   CellGrid<T> grid_;
   T r_max_ = 0, skin_ = 0;
-  Vec3<T> edges_at_build_;
-  std::vector<Vec3<T>> fraction_at_build_;  // x / L at the build
+  Vec3<Screen> edges_at_build_;
+  std::vector<Vec3<Screen>> fraction_at_build_;  // x / L at the build
+  // Scratch of build() for the wide types: positions and radii in double.
+  std::vector<Vec3<Screen>> screen_position_;
+  std::vector<Screen> screen_radius_;
   std::vector<Pair> pairs_;              // scratch of build()
   std::vector<std::size_t> row_, fill_;  // partners of i: partner_[row_[i] .. row_[i+1])
   std::vector<std::size_t> partner_;
@@ -99,19 +137,25 @@ template <class T> void CellList<T>::build(const System<T>& s, const T& r_max, c
   check_edges(L, r_max);
   r_max_ = r_max;
   skin_ = skin;
-  edges_at_build_ = L;
-  const auto& x = s.particles.position;
-  const auto& r = s.particles.radius;
-  const std::size_t n = x.size();
-  fraction_at_build_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) fraction_at_build_[i] = x[i].cwiseQuotient(L);
+  const std::size_t n = s.particles.size();
   grid_.bin(s, T(2 * r_max + skin));
+  const std::vector<Vec3<Screen>>& xs = screen_positions(s);
+  const std::vector<Screen>& rs = screen_radii(s);
+  const Vec3<Screen> Ls = L.template cast<Screen>();
+  edges_at_build_ = Ls;
+  fraction_at_build_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) fraction_at_build_[i] = xs[i].cwiseQuotient(Ls);
+  // In double the shell is widened by the round-off of positions up to L_max
+  // rounded to double, subtracted and wrapped, and of squared distances up
+  // to (2 r_max + s)^2 (skin_rounding bounds these several times over), so
+  // no pair that T's arithmetic puts inside the shell falls outside.
+  const Screen shell = Screen(skin) + (screened_in_double ? skin_rounding(Ls.maxCoeff(), Screen(skin), Screen(r_max)) : Screen(0));
   // Candidates grouped by i (a counting sort), then each row sorted by j.
   pairs_.clear();
   grid_.for_each_nearby_pair([&](std::size_t a, std::size_t b) {
     const std::size_t i = std::min(a, b), j = std::max(a, b);
-    const T reach = r[i] + r[j] + skin;
-    if (minimum_image(x[i], x[j], L).squaredNorm() < reach * reach) pairs_.push_back({i, j});
+    const Screen reach = rs[i] + rs[j] + shell;
+    if (minimum_image(xs[i], xs[j], Ls).squaredNorm() < reach * reach) pairs_.push_back({i, j});
   });
   reserve_ahead(pairs_.size());
   row_.assign(n + 1, 0);
@@ -129,26 +173,31 @@ template <class T> void CellList<T>::update(const System<T>& s) {
   if (!still_valid(s)) build(s, r_max_, skin_);
 }
 
+// In Screen's arithmetic (double for the wide types: the rounding of the
+// positions to double is one more rounding of at most eps L_max each, within
+// what skin_rounding bounds).
 template <class T> bool CellList<T>::still_valid(const System<T>& s) const {
   using std::sqrt;
-  const Vec3<T> L = s.box.edges();
-  const Vec3<T> inverse_L(1 / L[0], 1 / L[1], 1 / L[2]);
-  T lambda_min = L[0] / edges_at_build_[0];
-  for (int k = 1; k < 3; ++k) lambda_min = std::min(lambda_min, T(L[k] / edges_at_build_[k]));
-  const T budget = skin_budget(skin_, lambda_min, r_max_, skin_rounding(L.maxCoeff(), skin_, r_max_));
+  using S = Screen;
+  const Vec3<S> L = s.box.edges().template cast<S>();
+  const Vec3<S> inverse_L(1 / L[0], 1 / L[1], 1 / L[2]);
+  S lambda_min = L[0] / edges_at_build_[0];
+  for (int k = 1; k < 3; ++k) lambda_min = std::min(lambda_min, S(L[k] / edges_at_build_[k]));
+  const S skin = S(skin_), r_max = S(r_max_);
+  const S budget = skin_budget(skin, lambda_min, r_max, skin_rounding(L.maxCoeff(), skin, r_max));
   if (!(budget > 0)) return false;
   // q1 >= q2: the two largest squared displacements since the build, at the current scale.
-  T q1 = 0, q2 = 0;
+  S q1 = 0, q2 = 0;
   const auto& x = s.particles.position;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    Vec3<T> d;
+    Vec3<S> d;
     for (int k = 0; k < 3; ++k) {
-      T du = x[i][k] * inverse_L[k] - fraction_at_build_[i][k];
-      if (du > T(1) / 2) du -= 1;  // nearest image: the particle crossed the boundary
-      else if (du < -T(1) / 2) du += 1;
+      S du = S(x[i][k]) * inverse_L[k] - fraction_at_build_[i][k];
+      if (du > S(1) / 2) du -= 1;  // nearest image: the particle crossed the boundary
+      else if (du < -S(1) / 2) du += 1;
       d[k] = du * L[k];
     }
-    const T q = d.squaredNorm();
+    const S q = d.squaredNorm();
     if (q > q1) {
       q2 = q1;
       q1 = q;
