@@ -87,5 +87,37 @@ TYPED_TEST(BoxStrain, CompressionEndsOnItsTargetToRoundOffWhateverTheStepCount) 
   }
 }
 
+// A pure-shear stage (protocol/stage_schedule.hpp, shear_schedule) ends
+// with the deviatoric strain it was asked for: eq. (1) of the box's true
+// strain E, computed here from the eigenvalue form
+// sqrt(((E_x - E_y)^2 + (E_y - E_z)^2 + (E_z - E_x)^2) / 2), equals the
+// stage's eps_dev, the x edge strains with the sign of the scene's rate and
+// z against it, y not at all.  Bound: E_x = a (1 + theta) with a =
+// eps_dev / sqrt(3), |theta| <= 6u (sqrt and quotient in the amplitude, the
+// rate's product and quotient, the strain's product and sum), and eq. (1)
+// here adds 6 roundings: 12u relative; 16u is stated.  At rates of
+// +-1.2e4 1/s, so that the stage is about 2000 steps (no contacts: the
+// rate does not matter to the box).
+TYPED_TEST(BoxStrain, ShearEndsOnItsDeviatoricStrainWithTheRatesSign) {
+  using T = TypeParam;
+  using std::abs;
+  using std::sqrt;
+  const T deviatoric = T(4) / 100, u = std::numeric_limits<T>::epsilon() / 2;
+  for (const T rate : {T(12000), T(-12000)}) {
+    Simulation<hard::Spring, T> sim(sparse_grid<T>(4, T(3) / 10), make_params<hard::Spring>(hard::stiffness<T>(), T(0), T(0)),
+                                    T(1) / 1000000000);
+    const StageSchedule<T> plan = shear_schedule(rate, deviatoric, sim.dt());
+    sim.set_strain_rate(plan.strain_rate);
+    for (std::size_t n = 0; n < plan.steps; ++n) sim.step();
+    const Vec3<T> E = sim.system().box.strain;
+    const T dxy = E.x() - E.y(), dyz = E.y() - E.z(), dzx = E.z() - E.x();
+    const T reached = sqrt((dxy * dxy + dyz * dyz + dzx * dzx) / 2);
+    EXPECT_LE(abs(reached / deviatoric - 1), 16 * u) << "rate " << double(rate) << ", " << plan.steps << " steps";
+    EXPECT_EQ(E.x() > 0, rate > 0);
+    EXPECT_EQ(E.z() > 0, rate < 0);
+    EXPECT_EQ(E.y(), T(0));
+  }
+}
+
 }  // namespace test_box_strain
 }  // namespace veridem
