@@ -11,7 +11,7 @@
 // the visiting order equal the all-pairs search bit for bit, for the state
 // of the last build() or update().
 //
-// For the types wider than double, whose arithmetic costs 5 to 800 times
+// For the types wider than double, whose arithmetic costs 2 to 800 times
 // double's (docs/performance.md), the list's own arithmetic is done in
 // double: the screening of candidates in build() and the displacements of
 // the rebuild criterion, each with a margin for the rounding to double.  So
