@@ -6,6 +6,7 @@
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/time_step.hpp"
 #include "veridem/protocol/initial_state.hpp"
+#include "support/hand_built.hpp"
 
 #include <string>
 #include <vector>
@@ -21,11 +22,7 @@ template <class T> T density() { return T(2000); }         // [kg/m^3]
 // Spheres of the given radii, centres and velocities in a cubic box of edge L.
 template <class T>
 System<T> spheres(const T& L, const std::vector<T>& radii, const std::vector<Vec3<T>>& x, const std::vector<Vec3<T>>& v) {
-  System<T> s;
-  s.box.reference_edges = Vec3<T>(L, L, L);
-  s.particles.radius = radii;
-  s.particles.position = x;
-  s.particles.velocity = v;
+  System<T> s = testing::spheres_in_cube<T>(L, radii, x, v, {});
   set_masses(s.particles, density<T>());
   return s;
 }

@@ -21,6 +21,7 @@
 // simulator's state; the error bounds are those of restitution_bound.hpp
 // plus B_curv.
 #include "property/restitution_bound.hpp"
+#include "support/hand_built.hpp"
 #include "support/packing.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 
@@ -55,16 +56,11 @@ System<T> oblique_pair(const reference::CollisionSetup& s, const Vec3<T>& n0, co
   const T m1 = T(s.m1), m2 = T(s.m2), R = T(s.r1 + s.r2);
   const Vec3<T> relative_velocity = -v_n * n0 + v_t * t0;
   const Vec3<T> r = R * n0 - lead * relative_velocity;
-  System<T> sys;
   const T edge = 4 * R;
-  sys.box.reference_edges = Vec3<T>(edge, edge, edge);
   const Vec3<T> middle(edge / 2, edge / 2, edge / 2);
   const T w1 = m2 / (m1 + m2), w2 = m1 / (m1 + m2);
-  sys.particles.position = {middle - w1 * r, middle + w2 * r};
-  sys.particles.velocity = {-w1 * relative_velocity, w2 * relative_velocity};
-  sys.particles.radius = {T(s.r1), T(s.r2)};
-  sys.particles.mass = {m1, m2};
-  return sys;
+  return testing::spheres_in_cube<T>(edge, {T(s.r1), T(s.r2)}, {middle - w1 * r, middle + w2 * r},
+                                     {-w1 * relative_velocity, w2 * relative_velocity}, {m1, m2});
 }
 
 // Steps until the overlap returns to zero; crossings of delta = 0

@@ -1,5 +1,6 @@
 // The box deformation moves every particle affinely, and the overlap rate
 // a dashpot reads includes the affine flow (docs/model.md, "Box deformation").
+#include "support/hand_built.hpp"
 #include "veridem/contact/law_registry.hpp"
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
@@ -15,13 +16,8 @@ namespace test_box_deformation {
 using SpringOnly = SpringModel;
 
 System<double> two_spheres(double gap) {
-  System<double> s;
-  s.box.reference_edges = Vec3<double>(0.02, 0.02, 0.02);
-  s.particles.position = {Vec3<double>(0.008, 0.011, 0.012), Vec3<double>(0.010 + gap, 0.011, 0.012)};
-  s.particles.velocity = {Vec3<double>::Zero(), Vec3<double>::Zero()};
-  s.particles.radius = {1e-3, 1e-3};
-  s.particles.mass = {1e-5, 1e-5};
-  return s;
+  return testing::spheres_in_cube(0.02, {1e-3, 1e-3}, {Vec3<double>(0.008, 0.011, 0.012), Vec3<double>(0.010 + gap, 0.011, 0.012)},
+                                  {Vec3<double>::Zero(), Vec3<double>::Zero()}, {1e-5, 1e-5});
 }
 
 // With no contact and no peculiar velocity, a particle only follows the box:

@@ -3,6 +3,7 @@
 // *_expansion datasets), a run from it equals the run of the same particles
 // given as a list, bit for bit, and bad files, cases and scenes are refused
 // with messages naming the file and the object or the key.
+#include "support/hand_built.hpp"
 #include "support/precisions.hpp"
 #include "veridem/io/exact_values.hpp"
 #include "veridem/io/golden_state_reader.hpp"
@@ -24,13 +25,11 @@ struct TempFile {
 
 // Two spheres about to collide, in the layout of docs/golden-format.md.
 template <class T> System<T> two_spheres() {
-  System<T> s;
-  s.particles.position = {Vec3<T>(T(1) / 300, T(2) / 1000, T(2) / 1000), Vec3<T>(T(1) / 200 - T(1) / 7000000, T(2) / 1000, T(2) / 1000)};
-  s.particles.velocity = {Vec3<T>(T(1) / 3, 0, 0), Vec3<T>(-T(1) / 3, 0, 0)};
-  s.particles.radius = {T(1) / 2000, T(1) / 1500};
-  s.particles.mass = {sphere_volume(s.particles.radius[0]) * 2000, sphere_volume(s.particles.radius[1]) * 2000};
-  s.box.reference_edges = Vec3<T>(T(1) / 125, T(1) / 125, T(1) / 125);
-  return s;
+  const T r0 = T(1) / 2000, r1 = T(1) / 1500;
+  return testing::spheres_in_cube<T>(
+      T(1) / 125, {r0, r1},
+      {Vec3<T>(T(1) / 300, T(2) / 1000, T(2) / 1000), Vec3<T>(T(1) / 200 - T(1) / 7000000, T(2) / 1000, T(2) / 1000)},
+      {Vec3<T>(T(1) / 3, 0, 0), Vec3<T>(-T(1) / 3, 0, 0)}, {sphere_volume(r0) * 2000, sphere_volume(r1) * 2000});
 }
 
 template <class T> void write_golden(const std::string& path, const std::string& case_id, const System<T>& s) {

@@ -18,6 +18,7 @@
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/initial_state.hpp"
 #include "support/fast_gas.hpp"
+#include "support/hand_built.hpp"
 
 #include <gtest/gtest.h>
 
@@ -131,11 +132,7 @@ struct Pair {
 // with the list built.
 Pair pair_at(double x0, double x1) {
   Pair p;
-  p.s.box.reference_edges = Vec3<double>(20e-3, 20e-3, 20e-3);
-  p.s.particles.radius = {p.r_max, p.r_max};
-  p.s.particles.position = {Vec3<double>(x0, 10e-3, 10e-3), Vec3<double>(x1, 10e-3, 10e-3)};
-  p.s.particles.velocity.assign(2, Vec3<double>::Zero());
-  p.s.particles.mass = {1, 1};
+  p.s = testing::resting_pair_on_x(20e-3, p.r_max, x0, x1);
   p.cells.build(p.s, p.r_max, p.skin);
   return p;
 }

@@ -5,6 +5,7 @@
 // criterion must stay sharp.  (That the contacts stay those of the all-pairs
 // search in the wide type, every step of long runs, is
 // NeighbourList.EqualsAllPairsEveryStep…InLongDouble.)
+#include "support/hand_built.hpp"
 #include "support/precisions.hpp"
 #include "veridem/partition/all_pairs.hpp"
 #include "veridem/partition/cell_list.hpp"
@@ -23,13 +24,7 @@ TYPED_TEST_SUITE(WideScreen, WideTypes, testing::PrecisionName);
 template <class T> struct TwoSpheres {
   T r = T(1) / 3000, skin = r / 5, L = T(20) / 1000;
   System<T> s;
-  TwoSpheres(const T& x0, const T& distance) {
-    s.box.reference_edges = Vec3<T>(L, L, L);
-    s.particles.radius = {r, r};
-    s.particles.position = {Vec3<T>(x0, L / 2, L / 2), Vec3<T>(x0 + distance, L / 2, L / 2)};
-    s.particles.velocity.assign(2, Vec3<T>::Zero());
-    s.particles.mass = {T(1), T(1)};
-  }
+  TwoSpheres(const T& x0, const T& distance) : s(testing::resting_pair_on_x(L, r, x0, x0 + distance)) {}
   T shell() const { return 2 * r + skin; }
 };
 
