@@ -12,6 +12,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev libssl-dev
   python3-numpy python3-h5py python3-matplotlib python3-scipy  # scipy: the periodic k-d tree of scripts/plot-reproduction
   lammps openmpi-bin  # the first code judged against the golden set (docs/lammps.md)
+  liggghts  # the second (docs/liggghts.md)
   clang libclang-rt-14-dev  # libFuzzer and its sanitizers, for scripts/fuzz (docs/hard-cases.md)
   ccache  # scripts/mutation-check rebuilds only what a planted bug touches (docs/verification.md)
 )

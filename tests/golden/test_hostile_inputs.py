@@ -263,7 +263,7 @@ def main():
             status, _, stderr = run(veridem, work)
             if status not in (0, 1, 2):
                 failures.append(f"corruption trial {trial} of {path.name}: exit {status} {stderr.strip()}")
-        print(f"ok   40 randomly corrupted files: no crash")
+        print("ok   40 randomly corrupted files: no crash")
     for failure in failures:
         print("FAIL", failure)
     print(f"{len(CASES) + len(JUDGED) + 1 - len(failures)} passed, {len(failures)} failed")

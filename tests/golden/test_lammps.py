@@ -35,18 +35,16 @@ LMP = shutil.which("lmp")
 MPIRUN = shutil.which("mpirun")
 
 sys.path.insert(0, str(REPOSITORY / "golden" / "python"))
+sys.path.insert(0, str(REPOSITORY / "scripts"))
+import script_modules  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import candidate_runs  # noqa: E402
 import veridem_golden  # noqa: E402
 
 
 def load_candidate_module():
-    """scripts/lammps-candidate's readers (it has no .py suffix)."""
-    import importlib.machinery
-    import importlib.util
-    loader = importlib.machinery.SourceFileLoader("lammps_candidate", str(CANDIDATE_SCRIPT))
-    spec = importlib.util.spec_from_loader("lammps_candidate", loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
+    """scripts/lammps-candidate's readers."""
+    return script_modules.load("lammps-candidate")
 
 
 def mpirun_prefix(ranks):
@@ -71,15 +69,7 @@ class Folder(unittest.TestCase):
                                str(self.folder / name)], capture_output=True, text=True)
 
     def candidate(self, name, *options):
-        path = self.folder / f"{name}.h5"
-        run = subprocess.run([str(CANDIDATE_SCRIPT), "-o", str(path), "--veridem", VERIDEM, *options],
-                             capture_output=True, text=True)
-        self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
-        self.assertNotIn("FAILED TO RUN", run.stderr)
-        check = subprocess.run([VERIDEM, "check", str(path), "--golden", str(GOLDEN), "--json"],
-                               capture_output=True, text=True)
-        self.assertIn(check.returncode, (0, 1), check.stderr)
-        return json.loads(check.stdout)
+        return candidate_runs.judged(self, CANDIDATE_SCRIPT, self.folder / f"{name}.h5", VERIDEM, GOLDEN, *options)
 
 
 GAS = """seed = 5
@@ -203,10 +193,6 @@ sample_every = 100
                 np.testing.assert_allclose(fa[3][:, 6:9], fb[3][:, 6:9], rtol=0, atol=1e-6 * v_scale)
 
 
-def failures(report):
-    return {(row["case"], row["quantity"]) for row in report["rows"] if not row["passed"]}
-
-
 @unittest.skipUnless(LMP, "lmp not installed")
 @unittest.skipUnless((GOLDEN / "collisions.h5").exists(), "no golden/v1/collisions.h5")
 class AgainstTheGoldenSet(Folder):
@@ -222,28 +208,28 @@ class AgainstTheGoldenSet(Folder):
         self.assertEqual(compared, runnable)
         # documented in docs/lammps.md: a deforming box (fix deform after the force, no affine dashpot term)
         documented = {c.id for c in golden if c.family == "energy" and deforming(c.inputs.scene)}
-        failed_cases = {case for case, _ in failures(report)}
+        failed_cases = {case for case, _ in candidate_runs.failures(report)}
         self.assertEqual(failed_cases, documented, "LAMMPS should fail exactly the documented cases")
         self.assertGreater(report["passed"], 250)
 
     def test_a_dashpot_5_percent_too_strong_fails_e_and_the_trajectory(self):
         damped, undamped = "collision-0.5+0.5mm-gamma1-gammab0-overlap-dt200", "collision-1+1mm-gamma0-gammab0-overlap-dt200"
         report = self.candidate("dashpot", "--plant", "dashpot-5pc", "--case", damped, "--case", undamped)
-        self.assertEqual(failures(report), {(damped, "e"), (damped, "position"), (damped, "velocity")})
+        self.assertEqual(candidate_runs.failures(report), {(damped, "e"), (damped, "position"), (damped, "velocity")})
 
     def test_masses_2_percent_too_heavy_fail_the_trajectory_and_the_overlap(self):
         case = "collision-0.5+1.5mm-gamma1-gammab0.1-force-dt200"
         report = self.candidate("mass", "--plant", "reduced-mass", "--case", case, "--case", "packing-128-nu0.800")
         # e and t_c move by less than their dt-derived tolerances (t_c +1 %, e -0.2 %), the peak overlap
         # (+1 %) by more; a static packing has no mass in it
-        self.assertEqual(failures(report), {(case, "max_overlap"), (case, "position"), (case, "velocity")})
+        self.assertEqual(candidate_runs.failures(report), {(case, "max_overlap"), (case, "position"), (case, "velocity")})
 
     def test_the_hertz_constant_without_its_4_3_fails_every_quantity(self):
         # k_N = E* instead of (4/3) E*: delta_max and t_c grow by (4/3)^(2/5) = 1.12, so the contact outlasts
         # the case's steps (e and t_c NaN), and the peak and the trajectory are far off; linear cases are untouched
         hertz, linear = "collision-hertz-0.5+1.5mm-gamma0-gammab0-overlap-dt50", "collision-1+1mm-gamma0-gammab0-overlap-dt200"
         report = self.candidate("hertz", "--plant", "hertz-modulus", "--case", hertz, "--case", linear)
-        self.assertEqual(failures(report), {(hertz, q) for q in ("e", "t_c", "max_overlap", "position", "velocity")})
+        self.assertEqual(candidate_runs.failures(report), {(hertz, q) for q in ("e", "t_c", "max_overlap", "position", "velocity")})
 
 
 if __name__ == "__main__":

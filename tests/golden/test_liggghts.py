@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""LIGGGHTS against the golden set (docs/liggghts.md), whenever liggghts is installed.
+
+    test_liggghts.py VERIDEM [unittest options]
+
+* the translation of veridem's LAMMPS deck refuses what it cannot translate
+  (a Hertzian spring with a dashpot, a command without a rule), naming it;
+* scripts/liggghts-candidate + `veridem check`: LIGGGHTS passes every case of
+  the families it can run whose conventions it shares, fails exactly the
+  documented ones (the deforming-box energy cases, as LAMMPS), and its
+  positions equal the golden ones bit for bit in every collision;
+* a planted dashpot error survives the translation and fails `veridem check`
+  with the right case and quantities.
+"""
+import re
+import shutil
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+REPOSITORY = Path(__file__).resolve().parents[2]
+GOLDEN = REPOSITORY / "golden" / "v1"
+CANDIDATE_SCRIPT = REPOSITORY / "scripts" / "liggghts-candidate"
+VERIDEM = None  # set from the command line
+LIGGGHTS = shutil.which("liggghts")
+
+sys.path.insert(0, str(REPOSITORY / "golden" / "python"))
+sys.path.insert(0, str(REPOSITORY / "scripts"))
+import script_modules  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import candidate_runs  # noqa: E402
+import veridem_golden  # noqa: E402
+
+
+def load_candidate_module():
+    return script_modules.load("liggghts-candidate")
+
+
+LINEAR_PAIR = "pair_coeff * * hooke 1e8 1 tangential linear_nohistory 0 0 damping velocity limit_damping"
+
+
+class Translation(unittest.TestCase):
+    def setUp(self):
+        self.lg = load_candidate_module()
+
+    def test_the_linear_law_becomes_hooke_stiffness_with_absolute_damping_and_the_clamp(self):
+        deck = self.lg.translate("pair_style granular\n" + LINEAR_PAIR + "\n", atom_types=1)
+        self.assertIn("fix kn all property/global kn peratomtypepair 1 1e8", deck)
+        self.assertIn("fix gamman_abs all property/global gamman_abs peratomtypepair 1 1", deck)
+        self.assertRegex(deck, r"pair_style gran model hooke/stiffness tangential off absolute_damping on "
+                               r"tangential_damping off limitForce on")
+        self.assertNotIn("granular", deck)
+        unclamped = self.lg.translate(LINEAR_PAIR.replace(" limit_damping", "") + "\n", atom_types=2)
+        self.assertIn("limitForce off", unclamped)
+        self.assertIn("peratomtypepair 2 1e8 1e8 1e8 1e8", unclamped)
+
+    def test_a_hertzian_spring_with_a_dashpot_is_refused_with_the_reason(self):
+        with self.assertRaisesRegex(RuntimeError, "Hertzian spring with a dashpot"):
+            self.lg.translate(LINEAR_PAIR.replace("hooke", "hertz") + "\n", atom_types=1)
+        undamped = self.lg.translate("pair_coeff * * hertz 1e9 0 tangential linear_nohistory 0 0 damping velocity\n", 1)
+        self.assertIn("hertz/stiffness", undamped)
+
+    def test_a_command_without_a_rule_fails_naming_its_line(self):
+        with self.assertRaisesRegex(RuntimeError, r"line 2 .*min_style fire"):
+            self.lg.translate("units si\nmin_style fire\n", atom_types=1)
+        with self.assertRaisesRegex(RuntimeError, r"line 1 .*fix m all momentum"):
+            self.lg.translate("fix m all momentum 1 linear 1 1 1\n", atom_types=1)
+
+
+def deforming(scene):
+    return re.search(r'^type\s*=\s*"(compress|shear)"', scene, flags=re.M) is not None
+
+
+@unittest.skipUnless(LIGGGHTS, "liggghts not installed")
+@unittest.skipUnless((GOLDEN / "collisions.h5").exists(), "no golden/v1/collisions.h5")
+class AgainstTheGoldenSet(unittest.TestCase):
+    def setUp(self):
+        self.folder = Path(tempfile.mkdtemp(prefix="test_liggghts_"))
+
+    def tearDown(self):
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+    def candidate(self, name, *options):
+        return candidate_runs.judged(self, CANDIDATE_SCRIPT, self.folder / f"{name}.h5", VERIDEM, GOLDEN, *options)
+
+    def test_liggghts_passes_the_shared_conventions_and_fails_exactly_the_documented_cases(self):
+        golden = veridem_golden.load(GOLDEN)
+        families = ("collisions", "energy", "packings", "lattices")
+        report = self.candidate("liggghts")
+        self.assertEqual(report["unknown"], [])
+        runnable = {c.id for c in golden if c.family in families
+                    and any(q.scheme in ("any", "velocity-verlet-halfstep") for q in c.expected.values())}
+        self.assertEqual({row["case"] for row in report["rows"]}, runnable)
+        documented = {c.id for c in golden if c.family == "energy" and deforming(c.inputs.scene)}
+        self.assertEqual({case for case, _ in candidate_runs.failures(report)}, documented)
+        self.assertGreater(report["passed"], 250)
+        # the same fix nve and pair force as LAMMPS: every position of every collision exactly veridem's
+        positions = [row for row in report["rows"] if row["quantity"] == "position"]
+        self.assertEqual(len(positions), len({c for c in runnable if c.startswith("collision")}))
+        self.assertEqual(max(row["error"] for row in positions), 0)
+
+    def test_a_dashpot_5_percent_too_strong_fails_e_and_the_trajectory(self):
+        damped, undamped = "collision-0.5+0.5mm-gamma1-gammab0-overlap-dt200", "collision-1+1mm-gamma0-gammab0-overlap-dt200"
+        report = self.candidate("dashpot", "--plant", "dashpot-5pc", "--case", damped, "--case", undamped)
+        self.assertEqual(candidate_runs.failures(report), {(damped, "e"), (damped, "position"), (damped, "velocity")})
+
+
+if __name__ == "__main__":
+    VERIDEM = sys.argv.pop(1)
+    unittest.main()
