@@ -5,6 +5,8 @@
 
 * the translation of veridem's LAMMPS deck refuses what it cannot translate
   (a Hertzian spring with a dashpot, a command without a rule), naming it;
+* a FIRE minimisation becomes damped dynamics to the same contact-force
+  tolerance, and a relaxation short of it fails the case;
 * scripts/liggghts-candidate + `veridem check`: LIGGGHTS passes every case of
   the families it can run whose conventions it shares, fails exactly the
   documented ones (the deforming-box energy cases, as LAMMPS), and its
@@ -62,10 +64,36 @@ class Translation(unittest.TestCase):
         self.assertIn("hertz/stiffness", undamped)
 
     def test_a_command_without_a_rule_fails_naming_its_line(self):
-        with self.assertRaisesRegex(RuntimeError, r"line 2 .*min_style fire"):
-            self.lg.translate("units si\nmin_style fire\n", atom_types=1)
+        with self.assertRaisesRegex(RuntimeError, r"line 2 .*min_style cg"):
+            self.lg.translate("units si\nmin_style cg\n", atom_types=1)
         with self.assertRaisesRegex(RuntimeError, r"line 1 .*fix m all momentum"):
             self.lg.translate("fix m all momentum 1 linear 1 1 1\n", atom_types=1)
+
+    def test_a_fire_minimisation_becomes_damped_dynamics_to_the_same_contact_force_tolerance(self):
+        deck = self.lg.translate("thermo_style custom step c_ke\nthermo_modify norm no\nmin_style fire\n"
+                                 "minimize 0.0 3.5e-06 1000000 2000000\nrun 0\n"
+                                 "read_dump base.dump 0 x y z box yes\n", atom_types=1, box=("0.01", "0.02", "0.03"))
+        self.assertIn("variable contact_f2 atom f_contact_force[1]^2+f_contact_force[2]^2+f_contact_force[3]^2", deck)
+        self.assertIn('if "${contact_norm} < 3.5e-06" then "jump SELF relax_1_done"', deck)
+        self.assertIn(f"fix relax_drag all viscous {self.lg.RELAX_DRAG!r}", deck)
+        # after the relaxation: no drag, at rest, the main thermo output back before the virial's run 0
+        after = deck[deck.index("label relax_1_done"):]
+        self.assertLess(after.index("unfix relax_drag"), after.index("run 0"))
+        self.assertLess(after.index("velocity all set 0 0 0"), after.index("run 0"))
+        self.assertLess(after.index("thermo_style custom step c_ke xlo xhi"), after.index("run 0"))
+        self.assertIn("change_box all x final 0 0.01 y final 0 0.02 z final 0 0.03\n"
+                      "read_dump base.dump 0 x y z radius box no", deck)
+
+    def test_a_relaxation_short_of_its_tolerance_fails_the_case(self):
+        folder = Path(tempfile.mkdtemp(prefix="test_liggghts_"))
+        try:
+            reports = [f"relaxation {k}: contact force norm {norm} N, tolerance 3.5e-06 N"
+                       for k, norm in enumerate(["1e-06", "2e-06", "3.5e-06", "1e-06"], 1)]
+            (folder / "log.lammps").write_text("\n".join(reports) + "\n")
+            with self.assertRaisesRegex(RuntimeError, "did not reach the force tolerance"):
+                self.lg.packing_moduli_quantities({}, folder)
+        finally:
+            shutil.rmtree(folder)
 
 
 def deforming(scene):
@@ -86,7 +114,7 @@ class AgainstTheGoldenSet(unittest.TestCase):
 
     def test_liggghts_passes_the_shared_conventions_and_fails_exactly_the_documented_cases(self):
         golden = veridem_golden.load(GOLDEN)
-        families = ("collisions", "energy", "packings", "lattices")
+        families = ("collisions", "energy", "packings", "lattices", "moduli")
         report = self.candidate("liggghts")
         self.assertEqual(report["unknown"], [])
         runnable = {c.id for c in golden if c.family in families
