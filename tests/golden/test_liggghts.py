@@ -14,6 +14,7 @@
 * a planted dashpot error survives the translation and fails `veridem check`
   with the right case and quantities.
 """
+import argparse
 import re
 import shutil
 import sys
@@ -84,6 +85,10 @@ class Translation(unittest.TestCase):
         self.assertIn("change_box all x final 0 0.01 y final 0 0.02 z final 0 0.03\n"
                       "read_dump base.dump 0 x y z radius box no", deck)
 
+    def test_a_pair_law_for_one_type_pair_is_refused(self):
+        with self.assertRaisesRegex(RuntimeError, "line 1 .*type pair 1 2"):
+            self.lg.translate(LINEAR_PAIR.replace("* *", "1 2") + "\n", atom_types=2)
+
     def test_a_relaxation_short_of_its_tolerance_fails_the_case(self):
         folder = Path(tempfile.mkdtemp(prefix="test_liggghts_"))
         try:
@@ -91,9 +96,43 @@ class Translation(unittest.TestCase):
                        for k, norm in enumerate(["1e-06", "2e-06", "3.5e-06", "1e-06"], 1)]
             (folder / "log.lammps").write_text("\n".join(reports) + "\n")
             with self.assertRaisesRegex(RuntimeError, "did not reach the force tolerance"):
-                self.lg.packing_moduli_quantities({}, folder)
+                self.lg.relaxed_moduli_quantities({}, folder)
         finally:
             shutil.rmtree(folder)
+
+
+class OutputLayout(unittest.TestCase):
+    """LIGGGHTS's log and dumps put in LAMMPS's layout, on a hand-made deck whose box changes every step."""
+    THERMO = ["Step", "c_ke"]
+    BOXES = {0: "0 0.0101 0 0.0202 0 0.0303", 1: "0 0.01011 0 0.02022 0 0.03033"}
+
+    def setUp(self):
+        self.lg = load_candidate_module()
+        self.deck = Path(tempfile.mkdtemp(prefix="test_liggghts_layout_"))
+        (self.deck / "in.liggghts").write_text("dump d all custom 1 a.dump id x\nrun 1\nundump d\n")
+        rows = "".join(f"{step} 0.5 {box}\n" for step, box in self.BOXES.items())
+        (self.deck / "log.liggghts").write_text("Step ke Xlo Xhi Ylo Yhi Zlo Zhi\n" + rows + "Loop time of 0 on 1 procs\n")
+
+    def tearDown(self):
+        shutil.rmtree(self.deck)
+
+    def write_dump(self, steps):
+        frames = [f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 0.0101\n"
+                  "0 0.0202\n0 0.0303\nITEM: ATOMS id x\n1 0.005\n" for step in steps]
+        (self.deck / "a.dump").write_text("".join(frames))
+
+    def test_each_dumped_box_is_the_thermo_lines_exact_box_of_its_step(self):
+        self.write_dump([0, 1])
+        self.lg.to_lammps_layout(self.deck, self.THERMO)
+        frames = self.lg.lc.read_dump(self.deck / "a.dump")
+        for step, lo, hi, _ in frames:
+            self.assertEqual([v for bounds in zip(lo, hi) for v in bounds], [float(v) for v in self.BOXES[step].split()])
+        self.assertEqual(self.lg.lc.read_thermo(self.deck / "log.lammps")[0].tolist(), [[0, 0.5], [1, 0.5]])
+
+    def test_a_dumped_step_without_a_thermo_line_fails(self):
+        self.write_dump([0, 2])
+        with self.assertRaisesRegex(RuntimeError, "step 2 has no thermo line"):
+            self.lg.to_lammps_layout(self.deck, self.THERMO)
 
 
 def deforming(scene):
@@ -122,11 +161,34 @@ class AgainstTheGoldenSet(unittest.TestCase):
         self.assertEqual({row["case"] for row in report["rows"]}, runnable)
         documented = {c.id for c in golden if c.family == "energy" and deforming(c.inputs.scene)}
         self.assertEqual({case for case, _ in candidate_runs.failures(report)}, documented)
+        # by LAMMPS's margins (docs/lammps.md: at most 2.5e-4 relative, E_kin of the shear), not more: a box
+        # left at its first value in the dumps would make E_el wrong by 4e-3 relative
+        for row in report["rows"]:
+            if not row["passed"]:
+                self.assertLess(row["error"], 1e-3 * abs(row["golden"]), row)
         self.assertGreater(report["passed"], 250)
         # the same fix nve and pair force as LAMMPS: every position of every collision exactly veridem's
         positions = [row for row in report["rows"] if row["quantity"] == "position"]
         self.assertEqual(len(positions), len({c for c in runnable if c.startswith("collision")}))
         self.assertEqual(max(row["error"] for row in positions), 0)
+
+    def test_a_relaxation_out_of_rounds_fails_the_moduli_case(self):
+        lg = load_candidate_module()
+        lg.RELAX_ROUNDS = 1  # 1000 steps: short of the tolerance (the relaxations take 11 000 to 13 000)
+        golden = veridem_golden.load(GOLDEN)
+        case = next(c for c in golden if c.id == "moduli-128-nu0.70")
+        args = argparse.Namespace(veridem=VERIDEM, binary=LIGGGHTS, np=1, plant=None)
+        info, deck = lg.lc.run_case(case, "moduli", GOLDEN / "moduli.h5", args, self.folder, lg.LIGGGHTS)
+        with self.assertRaisesRegex(RuntimeError, "did not reach the force tolerance"):
+            lg.relaxed_moduli_quantities(info, deck)
+
+    def test_masses_2_percent_too_heavy_and_the_hertz_constant_without_its_4_3_fail_as_for_lammps(self):
+        case, packing = "collision-0.5+1.5mm-gamma1-gammab0.1-force-dt200", "packing-128-nu0.800"
+        report = self.candidate("mass", "--plant", "reduced-mass", "--case", case, "--case", packing)
+        self.assertEqual(candidate_runs.failures(report), {(case, "max_overlap"), (case, "position"), (case, "velocity")})
+        hertz, linear = "collision-hertz-0.5+1.5mm-gamma0-gammab0-overlap-dt50", "collision-1+1mm-gamma0-gammab0-overlap-dt200"
+        report = self.candidate("hertz", "--plant", "hertz-modulus", "--case", hertz, "--case", linear)
+        self.assertEqual(candidate_runs.failures(report), {(hertz, q) for q in ("e", "t_c", "max_overlap", "position", "velocity")})
 
     def test_a_dashpot_5_percent_too_strong_fails_e_and_the_trajectory(self):
         damped, undamped = "collision-0.5+0.5mm-gamma1-gammab0-overlap-dt200", "collision-1+1mm-gamma0-gammab0-overlap-dt200"
