@@ -180,7 +180,7 @@ TEST(ProbeRandomPacking, DoesNotDependOnTheRelaxationCriterion) {
 // An isotropically prepared packing is elastically isotropic up to its
 // finite size: the cross moduli A1, A2 vanish for an isotropic medium, and in
 // a sample of N_c contacts the orientation averages that make up the
-// stiffness fluctuate by about 1/sqrt(N_c) (4.3 % for the 532 contacts here).
+// stiffness fluctuate by about 1/sqrt(N_c) (4.3 % for the 535 contacts here).
 // Bound: |A1|, |A2| <= 0.1 B, about two such fluctuations.  (The Hessian
 // route, which the tests above show equal to the probe route here.)
 TEST(ProbeRandomPacking, CrossModuliOfAnIsotropicPackingAreSmall) {

@@ -126,7 +126,7 @@ template <class T> void check_fourth_order(std::initializer_list<int> divisors) 
 
 TYPED_TEST(EventScheme, ConvergesAtFourthOrder) { check_fourth_order<TypeParam>({25, 50, 100, 200, 400}); }
 
-// In float the round-off floor (~3e-4 at N = 25) lies above the truncation
+// In float the round-off floor (F_T about 2e-3 at N = 25) lies above the truncation
 // error at every stable dt: float is held to the floor, not to an order.
 TEST(EventSchemeFloat, StaysWithinTheRoundOffFloor) { check_fourth_order<float>({25, 50}); }
 

@@ -123,6 +123,22 @@ TEST(Restitution, PaperSmallestPairGivesThePapersNumbers) {
   EXPECT_NEAR(r.t_c * 1e6, 0.2279, 0.00005) << "t_c rounds to the paper's 0.2279 us";
 }
 
+// At the paper's own time step, t_c/50, and at t_c/100, the errors of the
+// paper's pair (e about 3.4e-3 and 1.7e-3 off, docs/verification.md) stay
+// below the same a-priori bounds as at the fine steps above: the step the
+// paper ran at is covered by the bound, not only the converged limit.
+TEST(Restitution, PaperPairAtThePapersTimeStepStaysWithinTheBounds) {
+  const Case paper{"0.5e-3", "0.5e-3", "1", "0", "overlap"};
+  for (int n : {50, 100}) {
+    const testing::CollisionErrors m = testing::collision_errors<double>(paper, n);
+    std::printf("paper pair N=%3d  e error %.3e (bound %.3e)  t_c error %.3e (bound %.3e)  max overlap error %.3e "
+                "(bound %.3e)\n", n, m.e, m.e_bound, m.t_c, m.t_c_bound, m.max_overlap, m.overlap_bound);
+    EXPECT_LE(m.e, m.e_bound) << "N = " << n;
+    EXPECT_LE(m.t_c, m.t_c_bound) << "N = " << n;
+    EXPECT_LE(m.max_overlap, m.overlap_bound) << "N = " << n;
+  }
+}
+
 // With contact_end = force the spheres fly apart freely once the force is
 // zero: the relative velocity when they separate (delta = 0) equals the one
 // at the force end.  Without background dissipation nothing acts in
