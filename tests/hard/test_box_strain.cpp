@@ -103,7 +103,7 @@ TYPED_TEST(BoxStrain, ShearEndsOnItsDeviatoricStrainWithTheRatesSign) {
   using std::abs;
   using std::sqrt;
   const T deviatoric = T(4) / 100, u = std::numeric_limits<T>::epsilon() / 2;
-  for (const T rate : {T(12000), T(-12000)}) {
+  for (const T& rate : {T(12000), T(-12000)}) {
     Simulation<hard::Spring, T> sim(sparse_grid<T>(4, T(3) / 10), make_params<hard::Spring>(hard::stiffness<T>(), T(0), T(0)),
                                     T(1) / 1000000000);
     const StageSchedule<T> plan = shear_schedule(rate, deviatoric, sim.dt());

@@ -21,7 +21,9 @@
 // delta0 and a precision whose floor is above tau cannot certify
 // equilibrium.  Where it cannot, the probe must say so (relaxed() false)
 // and its moduli are not asserted; the test requires that double can at
-// delta0 / d = 1e-6 and that the wide precisions can everywhere here.
+// delta0 / d = 1e-6 and that the wide precisions can everywhere here, and
+// that no precision says it did where its floor is ten times above tau
+// (double from delta0 / d = 1e-8 on).
 #include "reference/strained_lattice.hpp"
 #include "support/packing.hpp"
 #include "support/precisions.hpp"
@@ -76,6 +78,13 @@ TYPED_TEST(NearJamming, ProbesMatchTheExactLatticeAboveTheRoundOffFloor) {
     const bool wide = std::numeric_limits<T>::digits > 100;
     if (wide || m == 6) {
       EXPECT_TRUE(p.relaxed()) << "delta0/d 1e-" << m;
+    }
+    // r_F of the lattice in exact equilibrium, once its positions are rounded: about eps L / delta0 (the
+    // net force's round-off eps L k, of order one contact's, against contact forces k delta0).  Ten times
+    // above tau, no relaxation can meet the criterion, and the probe must say so.
+    const double floor = double(std::numeric_limits<T>::epsilon()) * L / double(delta0);
+    if (floor > 10 * double(tau)) {
+      EXPECT_FALSE(p.relaxed()) << "delta0/d 1e-" << m << ": reported relaxed below its round-off floor " << floor;
     }
     if (!p.relaxed()) continue;  // the floor is above tau: said, not asserted
     EXPECT_LE(error_B, entry_bound) << "delta0/d 1e-" << m;

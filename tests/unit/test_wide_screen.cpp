@@ -72,7 +72,7 @@ TYPED_TEST(WideScreen, DoesNotListAPairJustOutsideTheShell) {
 // beyond the limit, and the list is kept only within it.
 TYPED_TEST(WideScreen, TheRebuildCriterionIsSharpAtHalfTheSkinEach) {
   using T = TypeParam;
-  for (const T factor : {T(1) - T(1) / 1000000, T(1) + T(1) / 1000000}) {
+  for (const T& factor : {T(1) - T(1) / 1000000, T(1) + T(1) / 1000000}) {
     TwoSpheres<T> p(T(1) / 300, TwoSpheres<T>(0, 0).shell() * (1 + T(1) / 1000000000000));
     CellList<T> cells;
     cells.build(p.s, p.r, p.skin);
