@@ -78,18 +78,20 @@ template <class T> struct Trace {
 };
 
 template <class M, class T>
-Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const T& h, long steps) {
-  Simulation<M, T> sim(s0, p, h);
+Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const T& h, long steps,
+             Scheme scheme = Scheme::velocity_verlet) {
+  Simulation<M, T> sim(s0, p, h, scheme);
   Trace<T> tr;
   tr.E.reserve(steps + 1), tr.D.reserve(steps + 1);
   constexpr bool spring = std::is_same_v<M, Spring>;
   std::optional<ShadowEnergy<T>> shadow;
-  if constexpr (spring) shadow.emplace(sim);
+  if constexpr (spring)
+    if (scheme == Scheme::velocity_verlet) shadow.emplace(sim);  // the shadow energy is velocity Verlet's
   for (long n = 0; n <= steps; ++n) {
     if (n) sim.step();
     const Snapshot<T> snap = snapshot(sim);
     tr.E.push_back(snap.kinetic_energy + snap.elastic_energy);
-    if constexpr (spring)
+    if (shadow)
       if (n) tr.shadow_residual = std::max(tr.shadow_residual, std::abs(shadow->after_step(double(tr.E.back() - tr.E[0]))) / double(tr.E[0]));
     tr.D.push_back(snap.dissipation_rate);
     tr.contacts_min = std::min(tr.contacts_min, snap.contacts);
@@ -193,6 +195,43 @@ RC_GTEST_PROP(Energy, ConservedToSecondOrderInDouble, ()) {
 // long double: 2x2x2 cells (32 spheres) and 6 periods keep it to seconds.
 RC_GTEST_PROP(Energy, ConservedToSecondOrderInLongDouble, ()) {
   check_second_order<long double>(*persistent_fcc_recipes(2), 6);
+}
+
+// 1b. The event scheme (rk4_events, docs/accuracy-cost.md) on the same smooth
+// network: classical RK4 has a local error O(h^5) per step, so over a fixed
+// time its energy error is O(h^4), at least fourth order; it is not
+// symplectic, so the error grows with time instead of staying bounded.  For a
+// linear network the h^5 term of the energy cancels (|R(i omega h)|^2 =
+// 1 - (omega h)^6/72 + ..., R the RK4 amplification factor) and the order
+// is 5; the contacts' geometric nonlinearity brings in the h^4 term.  The
+// window is the one above, around [4, 5]: any scheme of lower order (a
+// velocity-Verlet step in disguise: 2) fails it.
+template <class T> void check_event_scheme_order(const FccRecipe& recipe, int periods) {
+  const System<T> s = build_fcc<T>(recipe);
+  const T period = period_of(s);
+  const auto p = params<Spring>(stiffness<T>(), T(0), T(0));
+  const int n = 20;
+  const Trace<T> coarse = run<Spring>(s, p, period / n, long(periods) * n, Scheme::rk4_events);
+  const Trace<T> fine = run<Spring>(s, p, period / (2 * n), long(periods) * 2 * n, Scheme::rk4_events);
+  const double e_coarse = max_energy_error(coarse), e_fine = max_energy_error(fine);
+  const double order = std::log2(e_coarse / e_fine);
+  RC_LOG() << precision_name<T>() << " rk4_events: N = " << s.particles.size() << ", max |E - E0| / E0 = " << e_coarse
+           << " (h), " << e_fine << " (h/2), observed order " << order << "\n";
+  log_system(s);
+  RC_ASSERT(coarse.contacts_min == 6 * s.particles.size());
+  RC_ASSERT(coarse.contacts_max == 6 * s.particles.size());
+  RC_ASSERT(fine.contacts_min == 6 * s.particles.size());
+  RC_ASSERT(fine.contacts_max == 6 * s.particles.size());
+  Measurements::record("energy order, rk4_events, " + std::string(precision_name<T>()), order);
+  RC_ASSERT(e_fine > 1000 * floor_of(fine, long(periods) * 2 * n));
+  RC_ASSERT(order >= 4 - (order_high - 2));
+  RC_ASSERT(order <= 5 + (order_high - 2));
+}
+
+// In long double: at N = 40 the error of a nearly linear network (small
+// speeds, no jitter) is down to ~1e-10, only ~40 double floors.
+RC_GTEST_PROP(Energy, EventSchemeIsAtLeastFourthOrderInLongDouble, ()) {
+  check_event_scheme_order<long double>(*persistent_fcc_recipes(2), 6);
 }
 
 // 2. Contacts opening and closing (spring only), N = 20 against N = 160.
