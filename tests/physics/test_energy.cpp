@@ -140,6 +140,12 @@ template <class T> void log_system(const System<T>& s, const std::string& effect
            << testing::as_scene_toml(s, effects);
 }
 
+// A persistent FCC network keeps its 6 N contacts at every step of the run.
+template <class T> void assert_network_persists(const Trace<T>& t, const System<T>& s) {
+  RC_ASSERT(t.contacts_min == 6 * s.particles.size());
+  RC_ASSERT(t.contacts_max == 6 * s.particles.size());
+}
+
 // Observed order window: err(h) = C h^2 (1 + a (omega h)^2 + s(h)), where
 // s(h) <= (2 omega h)^2 / 8 is the relative amount by which a grid of
 // spacing h can miss the peak of an oscillation of frequency <= 2 omega (E
@@ -165,10 +171,7 @@ template <class T> void check_second_order(const FccRecipe& recipe, int periods)
   RC_LOG() << std::hexfloat << "P = " << double(period) << " s, h = P / N\n" << std::defaultfloat;
   log_system(s);
   // The setting: a smooth force (no contact opened or closed) ...
-  RC_ASSERT(coarse.contacts_min == 6 * s.particles.size());
-  RC_ASSERT(coarse.contacts_max == 6 * s.particles.size());
-  RC_ASSERT(fine.contacts_min == 6 * s.particles.size());
-  RC_ASSERT(fine.contacts_max == 6 * s.particles.size());
+  assert_network_persists(coarse, s), assert_network_persists(fine, s);
   // ... and a time-step error far above round-off, so the order is measurable.
   Measurements::record("energy order, conservative, " + std::string(precision_name<T>()), order);
   RC_ASSERT(e_fine > 1000 * floor_of(fine, long(periods) * 2 * n));
@@ -218,10 +221,7 @@ template <class T> void check_event_scheme_order(const FccRecipe& recipe, int pe
   RC_LOG() << precision_name<T>() << " rk4_events: N = " << s.particles.size() << ", max |E - E0| / E0 = " << e_coarse
            << " (h), " << e_fine << " (h/2), observed order " << order << "\n";
   log_system(s);
-  RC_ASSERT(coarse.contacts_min == 6 * s.particles.size());
-  RC_ASSERT(coarse.contacts_max == 6 * s.particles.size());
-  RC_ASSERT(fine.contacts_min == 6 * s.particles.size());
-  RC_ASSERT(fine.contacts_max == 6 * s.particles.size());
+  assert_network_persists(coarse, s), assert_network_persists(fine, s);
   Measurements::record("energy order, rk4_events, " + std::string(precision_name<T>()), order);
   RC_ASSERT(e_fine > 1000 * floor_of(fine, long(periods) * 2 * n));
   RC_ASSERT(order >= 4 - (order_high - 2));
@@ -372,8 +372,7 @@ template <class M, class T> void check_balance(const System<T>& s, const Dissipa
   RC_LOG() << std::hexfloat << "P = " << double(period) << " s, h = P / N\n" << std::defaultfloat;
   log_system(s, effects_of(c));
   for (const Trace<T>* t : {&coarse, &fine}) {
-    RC_ASSERT(t->contacts_min == 6 * s.particles.size());
-    RC_ASSERT(t->contacts_max == 6 * s.particles.size());
+    assert_network_persists(*t, s);
     RC_ASSERT(t->dissipation_min >= 0.0);
   }
   const std::string tag = std::string(precision_name<T>());
