@@ -155,26 +155,42 @@ template <class T> void assert_network_persists(const Trace<T>& t, const System<
 // (0.1 + 0.05)/ln 2 ~ 0.2 of 2.  Measured: |p - 2| <= 0.03.
 constexpr double order_low = 1.8, order_high = 2.2;
 
-// 1. Conservation to second order (spring only, persistent network).
-template <class T> void check_second_order(const FccRecipe& recipe, int periods) {
+// The spring-only FCC network of `recipe` run for `periods` periods at h = P/20
+// and at h/2 by `scheme`: both traces, their energy errors and the observed
+// order log2(err(h)/err(h/2)); the floor is the finer run's.
+template <class T> struct HalvedRuns {
+  System<T> s;
+  T period;
+  Trace<T> coarse, fine;
+  double e_coarse, e_fine, order, floor;
+};
+
+template <class T> HalvedRuns<T> halved_spring_runs(const FccRecipe& recipe, int periods, Scheme scheme) {
   const System<T> s = build_fcc<T>(recipe);
   const T period = period_of(s);
   const auto p = params<Spring>(stiffness<T>(), T(0), T(0));
   const int n = 20;
-  const Trace<T> coarse = run<Spring>(s, p, period / n, long(periods) * n);
-  const Trace<T> fine = run<Spring>(s, p, period / (2 * n), long(periods) * 2 * n);
+  Trace<T> coarse = run<Spring>(s, p, period / n, long(periods) * n, scheme);
+  Trace<T> fine = run<Spring>(s, p, period / (2 * n), long(periods) * 2 * n, scheme);
   const double e_coarse = max_energy_error(coarse), e_fine = max_energy_error(fine);
-  const double order = std::log2(e_coarse / e_fine);
+  const double floor = floor_of(fine, long(periods) * 2 * n);
+  return {s, period, std::move(coarse), std::move(fine), e_coarse, e_fine, std::log2(e_coarse / e_fine), floor};
+}
+
+// 1. Conservation to second order (spring only, persistent network).
+template <class T> void check_second_order(const FccRecipe& recipe, int periods) {
+  const HalvedRuns<T> h = halved_spring_runs<T>(recipe, periods, Scheme::velocity_verlet);
+  const auto& [s, period, coarse, fine, e_coarse, e_fine, order, floor] = h;
   RC_LOG() << precision_name<T>() << ": N = " << s.particles.size() << ", contacts " << fine.contacts_min << ".."
            << fine.contacts_max << ", max |E - E0| / E0 = " << e_coarse << " (h), " << e_fine
-           << " (h/2), observed order " << order << ", floor " << floor_of(fine, long(periods) * 2 * n) << "\n";
+           << " (h/2), observed order " << order << ", floor " << floor << "\n";
   RC_LOG() << std::hexfloat << "P = " << double(period) << " s, h = P / N\n" << std::defaultfloat;
   log_system(s);
   // The setting: a smooth force (no contact opened or closed) ...
   assert_network_persists(coarse, s), assert_network_persists(fine, s);
   // ... and a time-step error far above round-off, so the order is measurable.
   Measurements::record("energy order, conservative, " + std::string(precision_name<T>()), order);
-  RC_ASSERT(e_fine > 1000 * floor_of(fine, long(periods) * 2 * n));
+  RC_ASSERT(e_fine > 1000 * floor);
   RC_ASSERT(order >= order_low);
   RC_ASSERT(order <= order_high);
   // The shadow energy S = E + h^2 H2 is conserved to O(h^4): the same window
@@ -187,7 +203,7 @@ template <class T> void check_second_order(const FccRecipe& recipe, int periods)
            << shadow_order << "\n";
   Measurements::record("shadow energy order, persistent, " + std::string(precision_name<T>()), shadow_order);
   if (!(eps<T>() < T(1) / 100000000000000000)) return;  // double: not measurable (above)
-  RC_ASSERT(fine.shadow_residual > 100 * floor_of(fine, long(periods) * 2 * n));
+  RC_ASSERT(fine.shadow_residual > 100 * floor);
   RC_ASSERT(shadow_order >= 4 - (order_high - 2));
   RC_ASSERT(shadow_order <= 4 + (order_high - 2));
 }
@@ -210,20 +226,14 @@ RC_GTEST_PROP(Energy, ConservedToSecondOrderInLongDouble, ()) {
 // window is the one above, around [4, 5]: any scheme of lower order (a
 // velocity-Verlet step in disguise: 2) fails it.
 template <class T> void check_event_scheme_order(const FccRecipe& recipe, int periods) {
-  const System<T> s = build_fcc<T>(recipe);
-  const T period = period_of(s);
-  const auto p = params<Spring>(stiffness<T>(), T(0), T(0));
-  const int n = 20;
-  const Trace<T> coarse = run<Spring>(s, p, period / n, long(periods) * n, Scheme::rk4_events);
-  const Trace<T> fine = run<Spring>(s, p, period / (2 * n), long(periods) * 2 * n, Scheme::rk4_events);
-  const double e_coarse = max_energy_error(coarse), e_fine = max_energy_error(fine);
-  const double order = std::log2(e_coarse / e_fine);
+  const HalvedRuns<T> h = halved_spring_runs<T>(recipe, periods, Scheme::rk4_events);
+  const auto& [s, period, coarse, fine, e_coarse, e_fine, order, floor] = h;
   RC_LOG() << precision_name<T>() << " rk4_events: N = " << s.particles.size() << ", max |E - E0| / E0 = " << e_coarse
            << " (h), " << e_fine << " (h/2), observed order " << order << "\n";
   log_system(s);
   assert_network_persists(coarse, s), assert_network_persists(fine, s);
   Measurements::record("energy order, rk4_events, " + std::string(precision_name<T>()), order);
-  RC_ASSERT(e_fine > 1000 * floor_of(fine, long(periods) * 2 * n));
+  RC_ASSERT(e_fine > 1000 * floor);
   RC_ASSERT(order >= 4 - (order_high - 2));
   RC_ASSERT(order <= 5 + (order_high - 2));
 }
