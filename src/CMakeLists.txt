@@ -1,11 +1,14 @@
 # The simulator: one static library and the veridem command.
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE VERIDEM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT VERIDEM_GIT_COMMIT)
-  set(VERIDEM_GIT_COMMIT unknown)
-endif()
-configure_file(veridem/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+# version.cpp names the commit of the tree being built, so it is written at
+# build time, every build (cmake/write_version.cmake).
+add_custom_target(veridem_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/veridem/version.cpp.in
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/version.cpp -DPROJECT_VERSION=${PROJECT_VERSION}
+          -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID} -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+  VERBATIM)
 
 add_library(veridem_core STATIC
   veridem/precision.cpp
@@ -26,6 +29,7 @@ add_library(veridem_core STATIC
   veridem/app/run_float128.cpp
   veridem/app/run_bin50.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_dependencies(veridem_core veridem_version)
 target_include_directories(veridem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(veridem_core PUBLIC veridem_flags Eigen3::Eigen Boost::headers HDF5::HDF5
                       tomlplusplus::tomlplusplus veridem_cholmod quadmath)  # quadmath: float128, ships with GCC
