@@ -6,6 +6,10 @@ Run by ctest as: /usr/bin/python3 test_reproduce.py VERIDEM_BINARY
   the paper's qualitative claims that the reduced scale can show hold, with
   the sample-to-sample spread as tolerance (scripts/plot-reproduction decides
   each claim; the criteria are in docs/reproduction.md);
+* the record of the reproduction (scripts/reproduction-record) gives the
+  same claims as its folder, number for number: the record keeps all that
+  the claims read, which is what lets docs/data/reproduction-full.h5 stand
+  for the full-scale run (tests/cli/test_reproduction_record.py);
 * an interrupted reproduction resumed with --resume ends with the same files,
   dataset for dataset, as an uninterrupted one (every dataset's bytes, every attribute);
 * an occupied folder is refused and left as it was, and so is --resume with
@@ -30,6 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
 from h5_contents import contents  # noqa: E402
 
 VERIDEM = sys.argv[1]
+RECORD_SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "reproduction-record"
 VOLUME_FRACTIONS = ("0.706", "0.751", "0.800", "0.812")
 
 # The claims of the paper that 500 spheres sheared to eps_dev = 0.15 show
@@ -113,6 +118,17 @@ class Reproduce(unittest.TestCase):
                 self.assertTrue(np.any(np.abs(p["stress_dev_signed"][()]) > 100 * bound), "a stress term too small to test")
                 checked += len(a1)
         self.assertEqual(checked, 3 * 4 * 6)
+
+    def test_the_record_gives_the_claims_of_the_folder(self):
+        self.assertIsNotNone(self.report, self.outcome.stderr)
+        record = self.root / "record.h5"
+        written = subprocess.run([RECORD_SCRIPT, "write", self.folder, record], capture_output=True, text=True)
+        self.assertEqual(written.returncode, 0, written.stderr)
+        claims = subprocess.run([RECORD_SCRIPT, "claims", record, "--json"], capture_output=True, text=True)
+        self.assertEqual(claims.returncode, 0, claims.stderr)
+        from_folder = {key: value for key, value in self.report.items() if key != "scale"}
+        self.assertEqual(json.loads(claims.stdout), from_folder)
+        self.assertLess(record.stat().st_size, 1_000_000)
 
     def test_the_extended_xyz_has_every_sphere_and_the_box(self):
         lines = (self.folder / "visual" / "shear-0.751.xyz").read_text().splitlines()
