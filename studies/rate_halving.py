@@ -2,14 +2,15 @@
 """Rate-halving check of the quasi-static shear (docs/results.md, "Rate halving").
 
 Runs scenes/protocol/prepare.toml for four seeds, shears the v_i = 0.751
-state of the first at |rate| = 100/s and 50/s and those of all four at 50/s,
-and compares sigma_dev/k*, P/k*, F_dev and C* along eps_dev.  The claim:
-halving the rate changes each curve, as an rms difference over eps_dev in
-[0, 0.1], by less than two samples (seeds) at the same rate differ, the rms
-over all six pairs of the four samples, i.e. the rate effect is below the
-sample's own fluctuations.  (Two samples give a single pair, too noisy an
-estimate of that spread: with one pair C* once came out 1.8x below its
-four-sample value.)  (The rms,
+state of each at |rate| = 100/s and at 50/s, and compares sigma_dev/k*,
+P/k*, F_dev and C* along eps_dev.  The claim: halving the rate changes each
+curve, as an rms difference over eps_dev in [0, 0.1] and over the four
+seeds, by less than two samples (seeds) at the same rate differ, the rms
+over all six pairs of the four samples at 50/s, i.e. the rate effect is
+below the sample's own fluctuations.  (One pair, of rates or of samples, is
+too noisy an estimate of either: with one seed at both rates C*'s rate
+effect came out from 0.84 to 1.82 times the spread in earlier
+realisations.)  (The rms,
 not the largest difference: after the first large rearrangement two runs
 decorrelate, chaotically, and the largest difference of two noisy curves is
 dominated by when their jumps happen.)  Exit status 1 if it does not hold.
@@ -73,20 +74,21 @@ def main():
     seeds = (20261214, 20261215, 20261216, 20261217)
     with concurrent.futures.ThreadPoolExecutor(2) as pool:  # two runs at a time: the machine has 2 cores
         list(pool.map(lambda seed: prepared(veridem, work, seed), seeds))
-        runs = list(pool.map(lambda sr: sheared(veridem, work, *sr), [(seeds[0], 100)] + [(seed, 50) for seed in seeds]))
-    a_fast, *slow = (curves(path) for path in runs)
-    a_slow = slow[0]
+        runs = list(pool.map(lambda sr: sheared(veridem, work, *sr), [(seed, rate) for rate in (100, 50) for seed in seeds]))
+    fast, slow = [curves(path) for path in runs[:4]], [curves(path) for path in runs[4:]]
     pairs = [(i, j) for i in range(len(slow)) for j in range(i + 1, len(slow))]
     grid = np.linspace(0, 0.1, 201)
     ok = True
-    print(f"median inertial number: rate 100/s {a_fast['inertial_number']:.2e}, 50/s {a_slow['inertial_number']:.2e}")
+    median = lambda runs: np.median([c["inertial_number"] for c in runs])  # noqa: E731
+    print(f"median inertial number: rate 100/s {median(fast):.2e}, 50/s {median(slow):.2e}")
     print(f"{'quantity':10} {'rms rate 100 - rate 50':>24} {'rms over seed pairs':>22}  {'(largest: rate, seed)':>24}  verdict")
     for key, label, _ in QUANTITIES:
         at = lambda c: np.interp(grid, *c[key])
         rms = lambda d: np.sqrt(np.mean(d ** 2))
-        rate_effect = rms(at(a_fast) - at(a_slow))
+        rate_effect = np.sqrt(np.mean([rms(at(f) - at(s)) ** 2 for f, s in zip(fast, slow)]))
         sample_spread = np.sqrt(np.mean([rms(at(slow[i]) - at(slow[j])) ** 2 for i, j in pairs]))
-        largest = (np.max(np.abs(at(a_fast) - at(a_slow))), max(np.max(np.abs(at(slow[i]) - at(slow[j]))) for i, j in pairs))
+        largest = (max(np.max(np.abs(at(f) - at(s))) for f, s in zip(fast, slow)),
+                   max(np.max(np.abs(at(slow[i]) - at(slow[j]))) for i, j in pairs))
         verdict = "ok" if rate_effect <= sample_spread else "RATE EFFECT ABOVE SAMPLE SPREAD"
         ok &= rate_effect <= sample_spread
         print(f"{label:10} {rate_effect:24.3e} {sample_spread:22.3e}  {largest[0]:11.3e} {largest[1]:11.3e}  {verdict}")
@@ -96,9 +98,9 @@ def main():
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, 4, figsize=(15, 3.4))
         for ax, (key, label, _) in zip(axes, QUANTITIES):
-            ax.plot(*a_fast[key], "-", label="seed A, 100/s")
-            for c, name in zip(slow, "ABCD"):
-                ax.plot(*c[key], "--" if name == "A" else ":", label=f"seed {name}, 50/s")
+            for f, s, name, colour in zip(fast, slow, "ABCD", ("tab:blue", "tab:orange", "tab:green", "tab:red")):
+                ax.plot(*f[key], "-", color=colour, lw=1, label=f"seed {name}, 100/s")
+                ax.plot(*s[key], "--", color=colour, lw=1, label=f"seed {name}, 50/s")
             ax.set_xlabel("ε_dev (from the v = 0.751 state)")
             ax.set_ylabel(label)
         axes[0].legend(fontsize=8)
