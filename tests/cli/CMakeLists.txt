@@ -10,3 +10,7 @@ set_tests_properties(reported_quantities PROPERTIES LABELS default)
 # veridem reproduce --scale reduced: three samples, the claims, --resume after an interruption.
 add_test(NAME reproduce_reduced COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce.py $<TARGET_FILE:veridem>)
 set_tests_properties(reproduce_reduced PROPERTIES LABELS default TIMEOUT 900)
+
+# The full-scale reproduction's record (docs/data/) against docs/reproduction.md and the cross-moduli identity.
+add_test(NAME reproduction_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduction_record.py)
+set_tests_properties(reproduction_record PROPERTIES LABELS default)

@@ -6,6 +6,9 @@ Run by ctest as: /usr/bin/python3 test_reproduce.py VERIDEM_BINARY
   the paper's qualitative claims that the reduced scale can show hold, with
   the sample-to-sample spread as tolerance (scripts/plot-reproduction decides
   each claim; the criteria are in docs/reproduction.md);
+* docs/reproduction.md shows these claims: the claims table and the probes'
+  summary that plot-reproduction prints for this run are in its "Reduced
+  scale" section, line for line (a stale table fails);
 * the record of the reproduction (scripts/reproduction-record) gives the
   same claims as its folder, number for number: the record keeps all that
   the claims read, which is what lets docs/data/reproduction-full.h5 stand
@@ -31,10 +34,13 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
 from h5_contents import contents  # noqa: E402
+import script_modules  # noqa: E402
 
 VERIDEM = sys.argv[1]
-RECORD_SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "reproduction-record"
+ROOT = Path(__file__).resolve().parents[2]
+RECORD_SCRIPT = ROOT / "scripts" / "reproduction-record"
 VOLUME_FRACTIONS = ("0.706", "0.751", "0.800", "0.812")
 
 # The claims of the paper that 500 spheres sheared to eps_dev = 0.15 show
@@ -118,6 +124,13 @@ class Reproduce(unittest.TestCase):
                 self.assertTrue(np.any(np.abs(p["stress_dev_signed"][()]) > 100 * bound), "a stress term too small to test")
                 checked += len(a1)
         self.assertEqual(checked, 3 * 4 * 6)
+
+    def test_the_docs_show_these_claims(self):
+        self.assertIsNotNone(self.report, self.outcome.stderr)
+        doc = (ROOT / "docs" / "reproduction.md").read_text()
+        section = doc[doc.index("## Reduced scale"):doc.index("## The cross moduli")].splitlines()
+        lines = [line for line in script_modules.load("plot-reproduction").markdown(self.report) if line]
+        self.assertEqual([line for line in lines if line not in section], [])
 
     def test_the_record_gives_the_claims_of_the_folder(self):
         self.assertIsNotNone(self.report, self.outcome.stderr)
