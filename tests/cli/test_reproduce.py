@@ -33,13 +33,14 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests" / "support"))
+sys.path.insert(0, str(ROOT / "scripts"))
+from cross_moduli import check_cross_moduli_identity  # noqa: E402
 from h5_contents import contents  # noqa: E402
 import script_modules  # noqa: E402
 
 VERIDEM = sys.argv[1]
-ROOT = Path(__file__).resolve().parents[2]
 RECORD_SCRIPT = ROOT / "scripts" / "reproduction-record"
 VOLUME_FRACTIONS = ("0.706", "0.751", "0.800", "0.812")
 
@@ -104,25 +105,12 @@ class Reproduce(unittest.TestCase):
         self.assertTrue(self.report["every_probe_relaxed"])
 
     def test_the_hessian_route_obeys_the_identity_of_the_cross_moduli(self):
-        """A2 = (3/2) A1 + sigma_dev^s at an equilibrium (docs/model.md, "The cross moduli").
-
-        Exact for the relaxed energy's tangent; the base states are relaxed to
-        r_F <= tau only, and a residual force of relative size tau shifts each
-        stress and stiffness sum by a relative amount of order tau, so the
-        residual is of order tau P; the factor 10 covers that order-one
-        constant (1.6 at most in the 72 probes measured, docs/model.md).
-        """
+        """A2 = (3/2) A1 + sigma_dev^s at an equilibrium, to 10 tau P (support/cross_moduli.py derives the bound)."""
         checked = 0
         for path in sorted(self.folder.glob("sample-*/shear-*.h5")):
             with h5py.File(path, "r") as f:
                 tau = tomllib.loads(f["scene"][()].decode())["probes"]["unbalanced_force"]
-                p = f["stages/2_shear/probes"]
-                a1, a2 = p["moduli_hessian"][:, 1], p["moduli_hessian"][:, 2]
-                residual = np.abs(a2 - 1.5 * a1 - p["stress_dev_signed"][()])
-                bound = 10 * tau * p["pressure"][()]
-                self.assertTrue(np.all(residual <= bound), f"{path}: {residual / bound}")
-                self.assertTrue(np.any(np.abs(p["stress_dev_signed"][()]) > 100 * bound), "a stress term too small to test")
-                checked += len(a1)
+                checked += check_cross_moduli_identity(self, f["stages/2_shear/probes"], tau, path)
         self.assertEqual(checked, 3 * 4 * 6)
 
     def test_the_docs_show_these_claims(self):

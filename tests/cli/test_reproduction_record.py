@@ -13,7 +13,8 @@ that a record gives the same claims as its folder. This test:
 * checks on the record itself, without plot-reproduction, what each probe
   must satisfy: 3 samples x 4 paths x 16 probes, every one relaxed, and the
   Hessian route's cross moduli obeying A2 = (3/2) A1 + sigma_dev^s to
-  10 tau P (the bound of test_reproduce.py, derived there).
+  10 tau P (tests/support/cross_moduli.py derives the bound), with a stress
+  term large enough to test it.
 """
 import re
 import subprocess
@@ -25,6 +26,9 @@ import h5py
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests" / "support"))
+from cross_moduli import check_cross_moduli_identity  # noqa: E402
+
 RECORD = ROOT / "docs" / "data" / "reproduction-full.h5"
 DOC = ROOT / "docs" / "reproduction.md"
 
@@ -54,13 +58,8 @@ class FullScaleRecord(unittest.TestCase):
             for sample in f.values():
                 self.assertEqual(sorted(sample), ["0.706", "0.751", "0.800", "0.812"])
                 for v, path in sample.items():
-                    p = path["probes"]
-                    self.assertTrue(np.all(p["relaxed"][()] == 1), f"{sample.name}/{v}")
-                    a1, a2 = p["moduli_hessian"][:, 1], p["moduli_hessian"][:, 2]
-                    residual = np.abs(a2 - 1.5 * a1 - p["stress_dev_signed"][()])
-                    bound = 10 * path.attrs["tau"] * p["pressure"][()]
-                    self.assertTrue(np.all(residual <= bound), f"{sample.name}/{v}: {residual / bound}")
-                    probes += len(a1)
+                    self.assertTrue(np.all(path["probes/relaxed"][()] == 1), f"{sample.name}/{v}")
+                    probes += check_cross_moduli_identity(self, path["probes"], path.attrs["tau"], f"{sample.name}/{v}")
         self.assertEqual(probes, 3 * 4 * 16)
 
 
