@@ -1,6 +1,8 @@
-// The modified ("shadow") energy of velocity Verlet for the spring-only
-// model, and the jumps it makes when a contact starts or ends inside a step:
-// the error model that test_energy.cpp checks.
+// The modified ("shadow") energy of velocity Verlet for the linear spring,
+// and the jumps it makes when a contact starts or ends inside a step: the
+// error model that test_energy.cpp checks.  The model M is the spring alone
+// or the spring with background dissipation (where test_energy.cpp explains
+// what the drag adds).
 #pragma once
 
 #include "physics/physics_support.hpp"
@@ -32,16 +34,19 @@ namespace veridem::physics {
 // Q_c term is the contact's part of H2, present on one side only.  Both are
 // O(h^2): |delta_n|, |delta_{n+1}| <= h |delta'|, so the first term is at
 // most k h^2 delta'^2 / 8.  In 3D the other forces acting during the
-// crossing step add O(h^3).
-template <class T> class ShadowEnergy {
+// crossing step add O(h^3).  With background dissipation F_p in H2 is the
+// whole force, drag included: that changes H2 by a smooth O(gamma_b) part,
+// which test_energy.cpp's test 5 counts with the drag's own O(h^2).
+template <class M, class T> class ShadowEnergy {
  public:
-  explicit ShadowEnergy(const Simulation<Spring, T>& sim) : sim_(sim), h2_(double(sim.dt()) * double(sim.dt())) {
+  explicit ShadowEnergy(const Simulation<M, T>& sim) : sim_(sim), h2_(double(sim.dt()) * double(sim.dt())) {
     pairs_ = pair_states(sim.system());
     previous_ = sim.system();
     start_ = value(sim.system());
   }
-  // Call after each step: the residual S_n - S_0 - sum of jumps [J], given E_n - E_0.
-  double after_step(double energy_change) {
+  // Call after each step: h^2 (H2_n - H2_0) - sum of jumps so far [J], the
+  // correction that turns E_n - E_0 into S_n - S_0 - sum of jumps.
+  double correction_after_step() {
     const System<T>& s = sim_.system();
     auto now = pair_states(s);
     const double k = double(stiffness<T>());
@@ -61,7 +66,7 @@ template <class T> class ShadowEnergy {
     pairs_ = std::move(now);
     previous_.particles.position = s.particles.position;  // radii never change
     previous_.box = s.box;
-    return energy_change + h2_ * (value(s) - start_) - jumps_;
+    return h2_ * (value(s) - start_) - jumps_;
   }
 
  private:
@@ -73,7 +78,7 @@ template <class T> class ShadowEnergy {
   PairList pair_states(const System<T>& s) {
     PairList out;
     hessian_ = 0;
-    for_each_contact<Spring>(s, sim_.cells(), sim_.params(), [&](std::size_t i, std::size_t j, const Vec3<T>&,
+    for_each_contact<M>(s, sim_.cells(), sim_.params(), [&](std::size_t i, std::size_t j, const Vec3<T>&,
                                                                 const PairGeometry<T>& g, const T& f) {
       const Vec3<T> w = s.particles.velocity[j] - s.particles.velocity[i];
       const double nw = double(g.normal.dot(w));
@@ -97,7 +102,7 @@ template <class T> class ShadowEnergy {
     return hessian_ / 12 - forces / 24;
   }
 
-  const Simulation<Spring, T>& sim_;
+  const Simulation<M, T>& sim_;
   double h2_, hessian_ = 0, start_ = 0, jumps_ = 0;
   PairList pairs_;
   System<T> previous_;

@@ -34,7 +34,8 @@
 //    gamma delta' jumps at contact start and end (delta' != 0 there); a jump
 //    inside a step gives an O(h) impulse error (theta - 1/2) h [F], and the
 //    trapezoid rule an O(h) error in W.  -> R_c at least first order over
-//    an 8-fold refinement (second order with background dissipation alone).
+//    an 8-fold refinement; with background dissipation alone, R_c minus
+//    the spring's crossing error model (shadow term and jumps) second order.
 //  * Monotonic decay: E sampled at whole steps is not monotone; it can rise
 //    by the O(h^2) Verlet oscillation when the dissipation is weak compared
 //    to it (measured: rises up to 3e-6 E_0 with gamma_b = 0.1 kg/s alone at
@@ -46,7 +47,8 @@
 //    dissipation (measured: the largest rise is 0.085 of that amplitude).
 // Round-off floor of a relative energy error (each order test checks the
 // finer error is 1000 times above it, 100 times for the O(h^4) and O(h^3)
-// residuals, so the order is measurable): an
+// residuals and for test 5's h^2 residual at N = 1280, so the order is
+// measurable): an
 // overlap delta = r_i + r_j - |l| carries an absolute error ~ 2 eps |l|, so
 // E_el carries 2 eps sum_c f_c |l_c| = 2 eps V tr(sigma); over n steps such
 // errors enter the trajectory like a random walk: floor = 4 sqrt(n) eps V
@@ -72,8 +74,11 @@ template <class T> struct Trace {
   std::size_t contacts_min = SIZE_MAX, contacts_max = 0;
   double dissipation_min = 0;           // min D over the run (must be >= 0)
   double virial_max = 0;                // max |V tr sigma| = max sum_c |f l|
-  // Spring only: max_n |S_n - S_0 - sum of predicted crossing jumps| / E_0,
-  // S = E + h^2 H2 (the shadow-energy correction; see ShadowEnergy).
+  // Spring alone or with background dissipation: after every whole step,
+  // h^2 (H2_n - H2_0) minus the predicted crossing jumps so far [J]
+  // (ShadowEnergy), and for the spring alone max_n |S_n - S_0 - sum of
+  // jumps| / E_0, S = E + h^2 H2.
+  std::vector<double> shadow_correction;
   double shadow_residual = 0;
 };
 
@@ -84,15 +89,18 @@ Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const
   Trace<T> tr;
   tr.E.reserve(steps + 1), tr.D.reserve(steps + 1);
   constexpr bool spring = std::is_same_v<M, Spring>;
-  std::optional<ShadowEnergy<T>> shadow;
-  if constexpr (spring)
+  std::optional<ShadowEnergy<M, T>> shadow;
+  if constexpr (spring || std::is_same_v<M, SpringBackground>)
     if (scheme == Scheme::velocity_verlet) shadow.emplace(sim);  // the shadow energy is velocity Verlet's
   for (long n = 0; n <= steps; ++n) {
     if (n) sim.step();
     const Snapshot<T> snap = snapshot(sim);
     tr.E.push_back(snap.kinetic_energy + snap.elastic_energy);
-    if (shadow)
-      if (n) tr.shadow_residual = std::max(tr.shadow_residual, std::abs(shadow->after_step(double(tr.E.back() - tr.E[0]))) / double(tr.E[0]));
+    if (shadow) {
+      tr.shadow_correction.push_back(n ? shadow->correction_after_step() : 0.0);
+      if (spring)
+        tr.shadow_residual = std::max(tr.shadow_residual, std::abs(double(tr.E.back() - tr.E[0]) + tr.shadow_correction.back()) / double(tr.E[0]));
+    }
     tr.D.push_back(snap.dissipation_rate);
     tr.contacts_min = std::min(tr.contacts_min, snap.contacts);
     tr.contacts_max = std::max(tr.contacts_max, snap.contacts);
@@ -111,7 +119,8 @@ template <class T> double max_energy_error(const Trace<T>& t) {
 
 struct Balance {
   double raw = 0;        // max_n |E_n - E_0 + W_n| / E_0
-  double corrected = 0;  // max_n |E_n - E_0 + W_n - (h/4)(D_n - D_0)| / E_0
+  double corrected = 0;  // max_n |R_c| / E_0, R_c = E_n - E_0 + W_n - (h/4)(D_n - D_0)
+  double shadowed = 0;   // max_n |R_c + shadow correction| / E_0 (traces that have it)
   double rise = 0;       // max_n (E_{n+1} - E_n), absolute [J]
 };
 
@@ -124,6 +133,8 @@ template <class T> Balance balance(const Trace<T>& t, const T& h) {
     const T corrected = raw - h / 4 * (t.D[n] - t.D[0]);
     b.raw = std::max(b.raw, std::abs(double(raw / t.E[0])));
     b.corrected = std::max(b.corrected, std::abs(double(corrected / t.E[0])));
+    if (!t.shadow_correction.empty())
+      b.shadowed = std::max(b.shadowed, std::abs((double(corrected) + t.shadow_correction[n]) / double(t.E[0])));
     b.rise = std::max(b.rise, double(t.E[n] - t.E[n - 1]));
   }
   return b;
@@ -413,44 +424,73 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
   check_balance_any<long double>(*persistent_fcc_recipes(2), *dissipative_cases(), 4);
 }
 
-// 5. Dissipation with contacts opening and closing, N = 20 against N = 160,
-// on the corrected residual R_c (the raw one mixes the smooth first-order
-// term (h/4) dD with O(h^2) terms that can cancel at one N and not at
-// another: N |R| went 17.5, 17.5, 9.5, 9.8 at N = 20, 23, 27, 31 and 18.7 at
-// N = 80 in one case).
+// 5. Dissipation with contacts opening and closing, over an 8-fold
+// refinement of h, on the corrected residual R_c (the raw one mixes the
+// smooth first-order term (h/4) dD with O(h^2) terms that can cancel at one
+// N and not at another: N |R| went 17.5, 17.5, 9.5, 9.8 at N = 20, 23, 27,
+// 31 and 18.7 at N = 80 in one case).
 //  * background dissipation only: the background force is continuous (only
-//    the spring's derivative jumps, as in test 2), so R_c is O(h^2) with a
-//    phase-dependent constant: observed order in [1.8, 2.2] (test 2's
-//    reasoning);
+//    the spring's derivative jumps, as in test 2), so R_c is O(h^2), but
+//    with test 2's phase-dependent constant: its observed order over N = 20
+//    -> 160 measured 1.78 .. 2.11 (an order window [1.8, 2.2] on it failed
+//    for a random seed).  So test 2's error model is removed first: R_s =
+//    R_c + h^2 (H2_n - H2_0) - (the crossing jumps), ShadowEnergy with the
+//    drag in the forces.  The drag changes each step map by O(gamma_b h /
+//    m), so the jump formulas hold to O(h^3), and the drag's own O(h^2)
+//    terms (of the kind gamma_b h^2 v.a) are continuous at a crossing, with
+//    no jump.  What is left is R_s = c_d gamma_b h^2 + c_3 h^3 (units of h:
+//    P / N), c_d gamma_b smooth (the drag's error, accumulated over the
+//    run) and c_3 test 2's phase-dependent O(h^3).  Measured: N^2 R_s / E_0
+//    = 0.012 .. 0.73 at N = 160, i.e. c_d = 0.05 .. 0.16 s/kg, smallest at
+//    gamma_b = 0.1 kg/s (0.012); test 2's c_3 = 0.09 .. 0.45.  So at N the
+//    phase-dependent part is at most x = 0.45 / (0.012 N) of the smooth
+//    one, and the observed order lies in 2 + log8((1 - x) / (1 + x / 8))
+//    .. 2 + log8((1 + x) / (1 - x / 8)).  At N = 160, x <= 0.23: [1.87,
+//    2.12], inside test 1's window [1.8, 2.2], which is asserted (N = 20
+//    would allow x = 1.9: no window).  Measured at N = 160 -> 1280: 1.973
+//    .. 2.045 over 846 cases (six seeds); at N = 20 -> 160, 1.90 .. 2.24.
+//    Without the jumps, ctest's seed fails at 1.77 (checked); an O(h)
+//    error in the drag (a force at the wrong velocity) gives order 1.
 //  * with a dashpot: the force gamma delta' jumps at contact start and end
 //    (delta' != 0 there), an O(h) impulse error per event, (theta - 1/2) h
 //    times the jump, and an O(h) trapezoid error in W.  So R_c = C1 h + C2
 //    h^2 (measured: N R_c falls steadily, 0.086 -> 0.042 from N = 20 to
 //    160, observed orders 1.26 .. 1.42: the h^2 part still matters at N =
-//    20).  Asserted: at least first order, observed order >= 0.8 (the 0.2
-//    margin again tolerates a factor 1.52 in the phase-dependent C1).
+//    20).  Asserted over N = 20 -> 160: at least first order, observed order
+//    >= 0.8 (the 0.2 margin again tolerates a factor 1.52 in the
+//    phase-dependent C1).
 // D >= 0 at every sample in both runs.
-template <class M> void check_colliding_balance(const System<double>& s, const DissipativeCase& c, bool second_order) {
+template <class M> void check_colliding_balance(const System<double>& s, const DissipativeCase& c) {
+  constexpr bool background_only = std::is_same_v<M, SpringBackground>;
   const double period = period_of(s);
   const auto p = params<M>(stiffness<double>(), c.gamma_tenths / 10.0, c.gamma_b_tenths / 10.0);
-  const int periods = 5, n = 20, refinement = 8;
+  const int periods = 5, n = background_only ? 160 : 20, refinement = 8;
   const Trace<double> coarse = run<M>(s, p, period / n, long(periods) * n);
   const Trace<double> fine = run<M>(s, p, period / (refinement * n), long(periods) * refinement * n);
   const Balance bc = balance(coarse, period / n), bf = balance(fine, period / (refinement * n));
-  const double order = observed_order(bc.corrected, bf.corrected, refinement);
-  RC_LOG() << "corrected residual " << bc.corrected << " (N = " << n << "), " << bf.corrected << " (N = "
-           << refinement * n << "), observed order " << order << "; raw " << bc.raw << ", " << bf.raw
-           << "; contacts " << fine.contacts_min << ".." << fine.contacts_max << "\n";
+  // The residual the error model leaves: R_s for the background alone, R_c with a dashpot.
+  const double coarse_residual = background_only ? bc.shadowed : bc.corrected;
+  const double fine_residual = background_only ? bf.shadowed : bf.corrected;
+  const double order = observed_order(coarse_residual, fine_residual, refinement);
+  RC_LOG() << (background_only ? "residual after the shadow terms and crossing jumps " : "corrected residual ")
+           << coarse_residual << " (N = " << n << "), " << fine_residual << " (N = " << refinement * n
+           << "), observed order " << order << "; corrected " << bc.corrected << ", " << bf.corrected << "; raw "
+           << bc.raw << ", " << bf.raw << "; contacts " << fine.contacts_min << ".." << fine.contacts_max << "\n";
   RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
   log_system(s, effects_of(c));
-  Measurements::record(std::string("balance order, corrected, colliding, N 20 -> 160, ") +
-                           (second_order ? "background only" : "with dashpot"),
-                       order);
+  if (background_only) {
+    Measurements::record("balance order after shadow + crossing jumps, colliding, background only, N 160 -> 1280", order);
+    Measurements::record("N^2 residual after shadow + crossing jumps, colliding, background only, N = 160", coarse_residual * n * n);
+  } else {
+    Measurements::record("balance order, corrected, colliding, with dashpot, N 20 -> 160", order);
+  }
   RC_ASSERT(coarse.dissipation_min >= 0.0);
   RC_ASSERT(fine.dissipation_min >= 0.0);
   RC_ASSERT(fine.contacts_max > fine.contacts_min);
-  RC_ASSERT(bf.corrected > 1000 * floor_of(fine, long(periods) * refinement * n));
-  if (second_order) {
+  // 100 floors for R_s at N = 1280 (as for the O(h^3) and O(h^4) residuals:
+  // 1 % noise moves the order over 8-fold refinement by < 0.005), 1000 for R_c.
+  RC_ASSERT(fine_residual > (background_only ? 100 : 1000) * floor_of(fine, long(periods) * refinement * n));
+  if (background_only) {
     RC_ASSERT(order >= order_low);
     RC_ASSERT(order <= order_high);
   } else {
@@ -462,10 +502,10 @@ RC_GTEST_PROP(Energy, CollidingDissipativePackingBalancesInDouble, ()) {
   const System<double> s = build_fcc<double>(*colliding_fcc_recipes(2));
   const DissipativeCase c = *dissipative_cases();
   switch (c.model) {
-    case 0: check_colliding_balance<SpringBackground>(s, c, true); break;
-    case 1: check_colliding_balance<SpringDashpot>(s, c, false); break;
-    case 2: check_colliding_balance<SpringDashpotForceEnd>(s, c, false); break;
-    default: check_colliding_balance<Paper>(s, c, false); break;
+    case 0: check_colliding_balance<SpringBackground>(s, c); break;
+    case 1: check_colliding_balance<SpringDashpot>(s, c); break;
+    case 2: check_colliding_balance<SpringDashpotForceEnd>(s, c); break;
+    default: check_colliding_balance<Paper>(s, c); break;
   }
 }
 
