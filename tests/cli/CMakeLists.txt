@@ -14,3 +14,7 @@ set_tests_properties(reproduce_reduced PROPERTIES LABELS default TIMEOUT 900)
 # The full-scale reproduction's record (docs/data/) against docs/reproduction.md and the cross-moduli identity.
 add_test(NAME reproduction_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduction_record.py)
 set_tests_properties(reproduction_record PROPERTIES LABELS default)
+
+# The default scene (the README's main job) against docs/results.md, and its probes against the Hessian route.
+add_test(NAME default_scene COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_default_scene.py $<TARGET_FILE:veridem>)
+set_tests_properties(default_scene PROPERTIES LABELS default TIMEOUT 900)

@@ -9,6 +9,9 @@ Run by ctest as: /usr/bin/python3 test_reproduce.py VERIDEM_BINARY
 * docs/reproduction.md shows these claims: the claims table and the probes'
   summary that plot-reproduction prints for this run are in its "Reduced
   scale" section, line for line (a stale table fails);
+* on every probe, the Hessian route obeys the identity of the cross moduli,
+  and where the probe changed no contact the two routes agree, each within
+  its derived bound (tests/support/moduli_checks.py);
 * the record of the reproduction (scripts/reproduction-record) gives the
   same claims as its folder, number for number: the record keeps all that
   the claims read, which is what lets docs/data/reproduction-full.h5 stand
@@ -36,7 +39,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "support"))
 sys.path.insert(0, str(ROOT / "scripts"))
-from cross_moduli import check_cross_moduli_identity  # noqa: E402
+from moduli_checks import check_cross_moduli_identity, check_probe_matches_hessian  # noqa: E402
 from h5_contents import contents  # noqa: E402
 import script_modules  # noqa: E402
 
@@ -105,13 +108,23 @@ class Reproduce(unittest.TestCase):
         self.assertTrue(self.report["every_probe_relaxed"])
 
     def test_the_hessian_route_obeys_the_identity_of_the_cross_moduli(self):
-        """A2 = (3/2) A1 + sigma_dev^s at an equilibrium, to 10 tau P (support/cross_moduli.py derives the bound)."""
+        """A2 = (3/2) A1 + sigma_dev^s at an equilibrium, to 10 tau P (support/moduli_checks.py derives the bound)."""
         checked = 0
         for path in sorted(self.folder.glob("sample-*/shear-*.h5")):
             with h5py.File(path, "r") as f:
                 tau = tomllib.loads(f["scene"][()].decode())["probes"]["unbalanced_force"]
                 checked += check_cross_moduli_identity(self, f["stages/2_shear/probes"], tau, path)
         self.assertEqual(checked, 3 * 4 * 6)
+
+    def test_the_two_routes_agree_where_no_contact_changed(self):
+        """|probe - Hessian| <= 20 tau P / e for every modulus (support/moduli_checks.py derives the bound)."""
+        compared = 0
+        for path in sorted(self.folder.glob("sample-*/shear-*.h5")):
+            with h5py.File(path, "r") as f:
+                probes = tomllib.loads(f["scene"][()].decode())["probes"]
+                compared += check_probe_matches_hessian(self, f["stages/2_shear/probes"], probes["unbalanced_force"],
+                                                        probes["amplitude"], path)
+        self.assertGreaterEqual(compared, 10, "too few probes changed no contact to compare the routes")
 
     def test_the_docs_show_these_claims(self):
         self.assertIsNotNone(self.report, self.outcome.stderr)

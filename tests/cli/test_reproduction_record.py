@@ -13,8 +13,9 @@ that a record gives the same claims as its folder. This test:
 * checks on the record itself, without plot-reproduction, what each probe
   must satisfy: 3 samples x 4 paths x 16 probes, every one relaxed, and the
   Hessian route's cross moduli obeying A2 = (3/2) A1 + sigma_dev^s to
-  10 tau P (tests/support/cross_moduli.py derives the bound), with a stress
-  term large enough to test it.
+  10 tau P, with a stress term large enough to test it, and where a probe
+  changed no contact, the two routes agreeing to 20 tau P / e
+  (tests/support/moduli_checks.py derives both bounds).
 """
 import re
 import subprocess
@@ -27,7 +28,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "support"))
-from cross_moduli import check_cross_moduli_identity  # noqa: E402
+from moduli_checks import check_cross_moduli_identity, check_probe_matches_hessian  # noqa: E402
 
 RECORD = ROOT / "docs" / "data" / "reproduction-full.h5"
 DOC = ROOT / "docs" / "reproduction.md"
@@ -61,6 +62,15 @@ class FullScaleRecord(unittest.TestCase):
                     self.assertTrue(np.all(path["probes/relaxed"][()] == 1), f"{sample.name}/{v}")
                     probes += check_cross_moduli_identity(self, path["probes"], path.attrs["tau"], f"{sample.name}/{v}")
         self.assertEqual(probes, 3 * 4 * 16)
+
+    def test_the_two_routes_agree_where_no_contact_changed(self):
+        compared = 0
+        with h5py.File(RECORD, "r") as f:
+            for sample in f.values():
+                for v, path in sample.items():
+                    compared += check_probe_matches_hessian(self, path["probes"], path.attrs["tau"],
+                                                            path.attrs["amplitude"], f"{sample.name}/{v}")
+        self.assertEqual(compared, 30)
 
 
 if __name__ == "__main__":
