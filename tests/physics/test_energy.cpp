@@ -33,9 +33,12 @@
 //  * Dissipation with contacts opening and closing: the dashpot force
 //    gamma delta' jumps at contact start and end (delta' != 0 there); a jump
 //    inside a step gives an O(h) impulse error (theta - 1/2) h [F], and the
-//    trapezoid rule an O(h) error in W.  -> R_c at least first order over
-//    an 8-fold refinement; with background dissipation alone, R_c minus
-//    the spring's crossing error model (shadow term and jumps) second order.
+//    trapezoid rule an O(h) error in W; these cancel to first order, and
+//    what remains first order is the (h/4) D correction cut at each contact's
+//    start and end (test 5).  -> with the event terms added, second order
+//    (first order with contact_end = "force"); with background dissipation
+//    alone, R_c minus the spring's crossing error model (shadow term and
+//    jumps) second order.
 //  * Monotonic decay: E sampled at whole steps is not monotone; it can rise
 //    by the O(h^2) Verlet oscillation when the dissipation is weak compared
 //    to it (measured: rises up to 3e-6 E_0 with gamma_b = 0.1 kg/s alone at
@@ -79,7 +82,54 @@ template <class T> struct Trace {
   // (ShadowEnergy), and for the spring alone max_n |S_n - S_0 - sum of
   // jumps| / E_0, S = E + h^2 H2.
   std::vector<double> shadow_correction;
+  // Laws with a dashpot: ContactEventDissipation after every whole step [W].
+  std::vector<double> event_dissipation;
   double shadow_residual = 0;
+};
+
+// The dissipation rate d_c = (f_n - f_elastic) delta' of each contact at
+// the first whole step it is in contact, summed over the contacts that
+// started, minus d_c at the last whole step, summed over those that ended,
+// since the start of the run [W] (test 5 explains what it corrects).
+template <class M, class T> class ContactEventDissipation {
+ public:
+  explicit ContactEventDissipation(const Simulation<M, T>& sim) : sim_(sim) { pairs_ = contacts(); }
+  double after_step() {
+    auto now = contacts();
+    // Both lists are sorted by pair: walk them together.
+    auto a = pairs_.begin(), b = now.begin();
+    while (a != pairs_.end() || b != now.end()) {
+      if (b == now.end() || (a != pairs_.end() && a->first < b->first)) {  // ended
+        total_ -= a->second;
+        ++a;
+      } else if (a == pairs_.end() || b->first < a->first) {  // started
+        total_ += b->second;
+        ++b;
+      } else {
+        ++a, ++b;
+      }
+    }
+    pairs_ = std::move(now);
+    return total_;
+  }
+
+ private:
+  using Pairs = std::vector<std::pair<std::pair<std::size_t, std::size_t>, double>>;
+  Pairs contacts() const {
+    using Law = typename M::contact_law;
+    const auto& p = sim_.params();
+    Pairs out;
+    for_each_contact<M>(sim_.system(), sim_.cells(), p, [&](std::size_t i, std::size_t j, const Vec3<T>&,
+                                                           const PairGeometry<T>& g, const T& f_n) {
+      out.push_back({{i, j}, double((f_n - Law::elastic_force(g, p.contact)) * g.overlap_rate)});
+    });
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  const Simulation<M, T>& sim_;
+  Pairs pairs_;
+  double total_ = 0;
 };
 
 template <class M, class T>
@@ -90,6 +140,8 @@ Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const
   tr.E.reserve(steps + 1), tr.D.reserve(steps + 1);
   constexpr bool spring = std::is_same_v<M, Spring>;
   std::optional<ShadowEnergy<M, T>> shadow;
+  std::optional<ContactEventDissipation<M, T>> events;
+  if constexpr (M::contact_law::reads_overlap_rate) events.emplace(sim);
   if constexpr (spring || std::is_same_v<M, SpringBackground>)
     if (scheme == Scheme::velocity_verlet) shadow.emplace(sim);  // the shadow energy is velocity Verlet's
   for (long n = 0; n <= steps; ++n) {
@@ -102,6 +154,7 @@ Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const
         tr.shadow_residual = std::max(tr.shadow_residual, std::abs(double(tr.E.back() - tr.E[0]) + tr.shadow_correction.back()) / double(tr.E[0]));
     }
     tr.D.push_back(snap.dissipation_rate);
+    if (events) tr.event_dissipation.push_back(n ? events->after_step() : 0.0);
     tr.contacts_min = std::min(tr.contacts_min, snap.contacts);
     tr.contacts_max = std::max(tr.contacts_max, snap.contacts);
     tr.dissipation_min = std::min(tr.dissipation_min, double(snap.dissipation_rate));
@@ -121,6 +174,7 @@ struct Balance {
   double raw = 0;        // max_n |E_n - E_0 + W_n| / E_0
   double corrected = 0;  // max_n |R_c| / E_0, R_c = E_n - E_0 + W_n - (h/4)(D_n - D_0)
   double shadowed = 0;   // max_n |R_c + shadow correction| / E_0 (traces that have it)
+  double with_events = 0;  // max_n |R_c + (h/4) event dissipation| / E_0 (traces that have it)
   double rise = 0;       // max_n (E_{n+1} - E_n), absolute [J]
 };
 
@@ -133,6 +187,8 @@ template <class T> Balance balance(const Trace<T>& t, const T& h) {
     const T corrected = raw - h / 4 * (t.D[n] - t.D[0]);
     b.raw = std::max(b.raw, std::abs(double(raw / t.E[0])));
     b.corrected = std::max(b.corrected, std::abs(double(corrected / t.E[0])));
+    if (!t.event_dissipation.empty())
+      b.with_events = std::max(b.with_events, std::abs((double(corrected) + double(h) / 4 * t.event_dissipation[n]) / double(t.E[0])));
     if (!t.shadow_correction.empty())
       b.shadowed = std::max(b.shadowed, std::abs((double(corrected) + t.shadow_correction[n]) / double(t.E[0])));
     b.rise = std::max(b.rise, double(t.E[n] - t.E[n - 1]));
@@ -425,10 +481,11 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 }
 
 // 5. Dissipation with contacts opening and closing, over an 8-fold
-// refinement of h, on the corrected residual R_c (the raw one mixes the
-// smooth first-order term (h/4) dD with O(h^2) terms that can cancel at one
-// N and not at another: N |R| went 17.5, 17.5, 9.5, 9.8 at N = 20, 23, 27,
-// 31 and 18.7 at N = 80 in one case).
+// refinement of h, on the corrected residual R_c or on what each model's
+// error model leaves of it (the raw residual mixes the smooth first-order
+// term (h/4) dD with O(h^2) terms that can cancel at one N and not at
+// another: N |R| went 17.5, 17.5, 9.5, 9.8 at N = 20, 23, 27, 31 and 18.7
+// at N = 80 in one case).
 //  * background dissipation only: the background force is continuous (only
 //    the spring's derivative jumps, as in test 2), so R_c is O(h^2), but
 //    with test 2's phase-dependent constant: its observed order over N = 20
@@ -451,50 +508,73 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 //    .. 2.045 over 846 cases (six seeds); at N = 20 -> 160, 1.90 .. 2.24.
 //    Without the jumps, ctest's seed fails at 1.77 (checked); an O(h)
 //    error in the drag (a force at the wrong velocity) gives order 1.
-//  * with a dashpot: the force gamma delta' jumps at contact start and end
-//    (delta' != 0 there), an O(h) impulse error per event, (theta - 1/2) h
-//    times the jump, and an O(h) trapezoid error in W.  So R_c = C1 h + C2
-//    h^2 (measured: N R_c falls steadily, 0.086 -> 0.042 from N = 20 to
-//    160, observed orders 1.26 .. 1.42: the h^2 part still matters at N =
-//    20).  Asserted over N = 20 -> 160: at least first order, observed order
-//    >= 0.8 (the 0.2 margin again tolerates a factor 1.52 in the
-//    phase-dependent C1).
+//  * with a dashpot (contacts ending at zero overlap, the paper's law): the
+//    force gamma delta' jumps at contact start and end (delta' != 0 there).
+//    R_c is then first order (measured: N R_c falls steadily, 0.086 ->
+//    0.042 from N = 20 to 160), and the O(h) term is the one (h/4)(D_n -
+//    D_0) stands for, cut at the events: that correction integrates (gamma
+//    h / 2) delta'' delta' = d/dt [(gamma h / 4) delta'^2] over each contact
+//    while it lasts, so a contact that starts after t_0 or ends before t_n
+//    adds (h/4)(d_end - d_start), d = gamma delta'^2 its dissipation rate at
+//    its ends, which D_n - D_0 leaves out.  R_e = R_c + (h/4)(sum over
+//    started contacts of d_start - sum over ended ones of d_end)
+//    (ContactEventDissipation, d read at the first and last whole step in
+//    contact: O(h) from the event, an O(h^2) error).  The event step's
+//    other O(h) errors cancel: for a force that jumps from 0 to gamma
+//    delta' at phase theta of the step, the kicks' trapezoid applies an
+//    impulse (theta - 1/2) h gamma delta' too large against the motion,
+//    an energy error -(theta - 1/2) h gamma delta'^2, and W's trapezoid
+//    over the step errs by +(theta - 1/2) h gamma delta'^2 (1D, first
+//    order).  What is left is O(h^2) with a phase-dependent constant (test
+//    2's kind): asserted over N = 20 -> 160, observed order >= 1.5 (the
+//    0.5 margin tolerates a factor 8^0.5 = 2.8 between the constants at
+//    the two h, as test 2).  Measured (six seeds, 2026-12-24): 1.70 .. 2.22
+//    over 599 cases with the dashpot, 1.79 .. 2.06 over 72 of the paper's
+//    law (dashpot and background); R_c alone 1.12 .. 2.03, below 1.5 in
+//    44 % of them, so leaving the event terms out fails.
+//  * with a dashpot and contact_end = "force": the contact's force reaches
+//    zero continuously, but the clamped contact keeps dissipating -k delta
+//    delta' with no dashpot lag, which neither (h/4) D nor the event terms
+//    describe (with them the order measured 0.14 .. 2.04).  Asserted, on
+//    R_c: at least first order, observed order >= 0.8 (the 0.2 margin
+//    tolerates a factor 1.52 in the phase-dependent O(h) constant;
+//    measured 1.12 .. 1.99).
 // D >= 0 at every sample in both runs.
 template <class M> void check_colliding_balance(const System<double>& s, const DissipativeCase& c) {
   constexpr bool background_only = std::is_same_v<M, SpringBackground>;
+  constexpr bool force_end = std::is_same_v<M, SpringDashpotForceEnd>;
   const double period = period_of(s);
   const auto p = params<M>(stiffness<double>(), c.gamma_tenths / 10.0, c.gamma_b_tenths / 10.0);
   const int periods = 5, n = background_only ? 160 : 20, refinement = 8;
   const Trace<double> coarse = run<M>(s, p, period / n, long(periods) * n);
   const Trace<double> fine = run<M>(s, p, period / (refinement * n), long(periods) * refinement * n);
   const Balance bc = balance(coarse, period / n), bf = balance(fine, period / (refinement * n));
-  // The residual the error model leaves: R_s for the background alone, R_c with a dashpot.
-  const double coarse_residual = background_only ? bc.shadowed : bc.corrected;
-  const double fine_residual = background_only ? bf.shadowed : bf.corrected;
-  const double order = observed_order(coarse_residual, fine_residual, refinement);
-  RC_LOG() << (background_only ? "residual after the shadow terms and crossing jumps " : "corrected residual ")
-           << coarse_residual << " (N = " << n << "), " << fine_residual << " (N = " << refinement * n
-           << "), observed order " << order << "; corrected " << bc.corrected << ", " << bf.corrected << "; raw "
-           << bc.raw << ", " << bf.raw << "; contacts " << fine.contacts_min << ".." << fine.contacts_max << "\n";
+  // The residual the error model leaves: R_s for the background alone, R_c
+  // for the force end, R_e for a dashpot ending at zero overlap.
+  const auto residual = [&](const Balance& b) {
+    return background_only ? b.shadowed : force_end ? b.corrected : b.with_events;
+  };
+  const double order = observed_order(residual(bc), residual(bf), refinement);
+  const char* name = background_only ? "R_s" : force_end ? "R_c" : "R_e";
+  RC_LOG() << name << " = " << residual(bc) << " (N = " << n << "), " << residual(bf) << " (N = " << refinement * n
+           << "), observed order " << order << "; R_c " << bc.corrected << ", " << bf.corrected << "; raw " << bc.raw
+           << ", " << bf.raw << "; contacts " << fine.contacts_min << ".." << fine.contacts_max << "\n";
   RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
   log_system(s, effects_of(c));
-  if (background_only) {
-    Measurements::record("balance order after shadow + crossing jumps, colliding, background only, N 160 -> 1280", order);
-    Measurements::record("N^2 residual after shadow + crossing jumps, colliding, background only, N = 160", coarse_residual * n * n);
-  } else {
-    Measurements::record("balance order, corrected, colliding, with dashpot, N 20 -> 160", order);
-  }
+  Measurements::record(std::string("balance order of ") + name + ", colliding, " +
+                           (background_only ? "background only, N 160 -> 1280" : force_end ? "dashpot, force end, N 20 -> 160" : "dashpot, N 20 -> 160"),
+                       order);
   RC_ASSERT(coarse.dissipation_min >= 0.0);
   RC_ASSERT(fine.dissipation_min >= 0.0);
   RC_ASSERT(fine.contacts_max > fine.contacts_min);
   // 100 floors for R_s at N = 1280 (as for the O(h^3) and O(h^4) residuals:
-  // 1 % noise moves the order over 8-fold refinement by < 0.005), 1000 for R_c.
-  RC_ASSERT(fine_residual > (background_only ? 100 : 1000) * floor_of(fine, long(periods) * refinement * n));
+  // 1 % noise moves the order over 8-fold refinement by < 0.005), 1000 for the others.
+  RC_ASSERT(residual(bf) > (background_only ? 100 : 1000) * floor_of(fine, long(periods) * refinement * n));
   if (background_only) {
     RC_ASSERT(order >= order_low);
     RC_ASSERT(order <= order_high);
   } else {
-    RC_ASSERT(order >= 0.8);
+    RC_ASSERT(order >= (force_end ? 0.8 : 1.5));
   }
 }
 
