@@ -18,3 +18,7 @@ set_tests_properties(reproduction_record PROPERTIES LABELS default)
 # The default scene (the README's main job) against docs/results.md, and its probes against the Hessian route.
 add_test(NAME default_scene COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_default_scene.py $<TARGET_FILE:veridem>)
 set_tests_properties(default_scene PROPERTIES LABELS default TIMEOUT 900)
+
+# The accuracy-cost frontier's committed CSVs (docs/figures/) against their bounds and docs/accuracy-cost.md.
+add_test(NAME frontier_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_frontier_record.py)
+set_tests_properties(frontier_record PROPERTIES LABELS default)

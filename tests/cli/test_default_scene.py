@@ -21,6 +21,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "support"))
+from docs_numbers import scientific  # noqa: E402
 from moduli_checks import check_cross_moduli_identity, check_probe_matches_hessian  # noqa: E402
 
 VERIDEM = sys.argv[1]
@@ -30,12 +31,6 @@ SCENE = ROOT / "scenes" / "default.toml"
 def decimals(x, places=4):
     """A number as the docs print it: fixed places, a true minus sign."""
     return f"{x:.{places}f}".replace("-", "\u2212")
-
-
-def scientific(x):
-    """x to two figures as the docs print it, e.g. 1.0·10⁻⁴."""
-    mantissa, exponent = f"{x:.1e}".split("e")
-    return f"{mantissa}·10" + str(int(exponent)).translate(str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"))
 
 
 def table_rows(probes, k_star):

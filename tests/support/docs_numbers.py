@@ -1,0 +1,18 @@
+"""Numbers as docs/ prints them, so that a test can find a measured number in a page."""
+import math
+
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def power_of_ten(x):
+    """10⁻⁴ for 1e-4 (x must be a power of ten)."""
+    exponent = round(math.log10(x))
+    if not math.isclose(x, 10.0 ** exponent, rel_tol=1e-12):
+        raise ValueError(f"{x} is not a power of ten")
+    return "10" + str(exponent).translate(SUPERSCRIPT)
+
+
+def scientific(x, figures=2):
+    """x to `figures` significant figures, e.g. 1.0·10⁻⁴ (a true minus sign for negative x)."""
+    mantissa, exponent = f"{x:.{figures - 1}e}".split("e")
+    return f"{mantissa.replace('-', '−')}·10" + str(int(exponent)).translate(SUPERSCRIPT)
