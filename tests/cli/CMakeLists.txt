@@ -22,3 +22,7 @@ set_tests_properties(default_scene PROPERTIES LABELS default TIMEOUT 900)
 # The accuracy-cost frontier's committed CSVs (docs/figures/) against their bounds and docs/accuracy-cost.md.
 add_test(NAME frontier_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_frontier_record.py)
 set_tests_properties(frontier_record PROPERTIES LABELS default)
+
+# docs/tutorial.md's commands, run, against the outputs the page copies.
+add_test(NAME tutorial COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_tutorial.py $<TARGET_FILE:veridem>)
+set_tests_properties(tutorial PROPERTIES LABELS default)
