@@ -107,23 +107,22 @@ class Reproduce(unittest.TestCase):
                 self.assertTrue(by_id[key]["holds"], json.dumps(by_id[key], indent=1))
         self.assertTrue(self.report["every_probe_relaxed"])
 
-    def test_the_hessian_route_obeys_the_identity_of_the_cross_moduli(self):
-        """A2 = (3/2) A1 + sigma_dev^s at an equilibrium, to 10 tau P (support/moduli_checks.py derives the bound)."""
-        checked = 0
+    def shear_probes(self):
+        """(path, its probes/ group, its scene's [probes] table) of every shear path of the folder."""
         for path in sorted(self.folder.glob("sample-*/shear-*.h5")):
             with h5py.File(path, "r") as f:
-                tau = tomllib.loads(f["scene"][()].decode())["probes"]["unbalanced_force"]
-                checked += check_cross_moduli_identity(self, f["stages/2_shear/probes"], tau, path)
+                yield path, f["stages/2_shear/probes"], tomllib.loads(f["scene"][()].decode())["probes"]
+
+    def test_the_hessian_route_obeys_the_identity_of_the_cross_moduli(self):
+        """A2 = (3/2) A1 + sigma_dev^s at an equilibrium, to 10 tau P (support/moduli_checks.py derives the bound)."""
+        checked = sum(check_cross_moduli_identity(self, probes, settings["unbalanced_force"], path)
+                      for path, probes, settings in self.shear_probes())
         self.assertEqual(checked, 3 * 4 * 6)
 
     def test_the_two_routes_agree_where_no_contact_changed(self):
         """|probe - Hessian| <= 20 tau P / e for every modulus (support/moduli_checks.py derives the bound)."""
-        compared = 0
-        for path in sorted(self.folder.glob("sample-*/shear-*.h5")):
-            with h5py.File(path, "r") as f:
-                probes = tomllib.loads(f["scene"][()].decode())["probes"]
-                compared += check_probe_matches_hessian(self, f["stages/2_shear/probes"], probes["unbalanced_force"],
-                                                        probes["amplitude"], path)
+        compared = sum(check_probe_matches_hessian(self, probes, settings["unbalanced_force"], settings["amplitude"], path)
+                       for path, probes, settings in self.shear_probes())
         self.assertGreaterEqual(compared, 10, "too few probes changed no contact to compare the routes")
 
     def test_the_docs_show_these_claims(self):
