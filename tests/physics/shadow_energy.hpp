@@ -13,6 +13,25 @@
 
 namespace veridem::physics {
 
+// Walks two lists of (pair, state) entries sorted by pair, the contacts at
+// one whole step and at the next, and calls ended(entry) for each pair in
+// the first only and started(entry) for each pair in the second only, in
+// the order of the pairs.
+template <class Entry, class Ended, class Started>
+void for_each_contact_change(const std::vector<Entry>& before, const std::vector<Entry>& after, Ended&& ended,
+                             Started&& started) {
+  auto a = before.begin(), b = after.begin();
+  while (a != before.end() || b != after.end()) {
+    if (b == after.end() || (a != before.end() && a->first < b->first)) {
+      ended(*a++);
+    } else if (a == before.end() || b->first < a->first) {
+      started(*b++);
+    } else {
+      ++a, ++b;
+    }
+  }
+}
+
 // Velocity Verlet's modified energy (backward error analysis of the
 // kick-drift-kick splitting):
 //     H~ = H + h^2 H2 + O(h^4),  H2 = (1/12) v^T (d2U) v - (1/24) sum_p |F_p|^2 / m_p,
@@ -50,19 +69,14 @@ template <class M, class T> class ShadowEnergy {
     const System<T>& s = sim_.system();
     auto now = pair_states(s);
     const double k = double(stiffness<T>());
-    // Both lists are sorted by pair: walk them together.
-    auto a = pairs_.begin(), b = now.begin();
-    while (a != pairs_.end() || b != now.end()) {
-      if (b == now.end() || (a != pairs_.end() && a->first < b->first)) {  // ended
-        jumps_ += -k / 2 * a->second.overlap * overlap(s, a->first) - h2_ / 12 * a->second.hessian;
-        ++a;
-      } else if (a == pairs_.end() || b->first < a->first) {  // started
-        jumps_ += k / 2 * overlap(previous_, b->first) * b->second.overlap + h2_ / 12 * b->second.hessian;
-        ++b;
-      } else {
-        ++a, ++b;
-      }
-    }
+    for_each_contact_change(
+        pairs_, now,
+        [&](const auto& ended) {
+          jumps_ += -k / 2 * ended.second.overlap * overlap(s, ended.first) - h2_ / 12 * ended.second.hessian;
+        },
+        [&](const auto& started) {
+          jumps_ += k / 2 * overlap(previous_, started.first) * started.second.overlap + h2_ / 12 * started.second.hessian;
+        });
     pairs_ = std::move(now);
     previous_.particles.position = s.particles.position;  // radii never change
     previous_.box = s.box;

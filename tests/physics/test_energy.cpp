@@ -79,13 +79,20 @@ template <class T> struct Trace {
   double virial_max = 0;                // max |V tr sigma| = max sum_c |f l|
   // Spring alone or with background dissipation: after every whole step,
   // h^2 (H2_n - H2_0) minus the predicted crossing jumps so far [J]
-  // (ShadowEnergy), and for the spring alone max_n |S_n - S_0 - sum of
-  // jumps| / E_0, S = E + h^2 H2.
+  // (ShadowEnergy).
   std::vector<double> shadow_correction;
   // Laws with a dashpot: ContactEventDissipation after every whole step [W].
   std::vector<double> event_dissipation;
-  double shadow_residual = 0;
 };
+
+// Spring alone: max_n |S_n - S_0 - sum of predicted crossing jumps| / E_0,
+// S = E + h^2 H2.
+template <class T> double shadow_residual(const Trace<T>& t) {
+  double m = 0;
+  for (std::size_t n = 0; n < t.shadow_correction.size(); ++n)
+    m = std::max(m, std::abs(double(t.E[n] - t.E[0]) + t.shadow_correction[n]) / double(t.E[0]));
+  return m;
+}
 
 // The dissipation rate d_c = (f_n - f_elastic) delta' of each contact at
 // the first whole step it is in contact, summed over the contacts that
@@ -96,19 +103,8 @@ template <class M, class T> class ContactEventDissipation {
   explicit ContactEventDissipation(const Simulation<M, T>& sim) : sim_(sim) { pairs_ = contacts(); }
   double after_step() {
     auto now = contacts();
-    // Both lists are sorted by pair: walk them together.
-    auto a = pairs_.begin(), b = now.begin();
-    while (a != pairs_.end() || b != now.end()) {
-      if (b == now.end() || (a != pairs_.end() && a->first < b->first)) {  // ended
-        total_ -= a->second;
-        ++a;
-      } else if (a == pairs_.end() || b->first < a->first) {  // started
-        total_ += b->second;
-        ++b;
-      } else {
-        ++a, ++b;
-      }
-    }
+    for_each_contact_change(
+        pairs_, now, [&](const auto& ended) { total_ -= ended.second; }, [&](const auto& started) { total_ += started.second; });
     pairs_ = std::move(now);
     return total_;
   }
@@ -138,21 +134,16 @@ Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const
   Simulation<M, T> sim(s0, p, h, scheme);
   Trace<T> tr;
   tr.E.reserve(steps + 1), tr.D.reserve(steps + 1);
-  constexpr bool spring = std::is_same_v<M, Spring>;
   std::optional<ShadowEnergy<M, T>> shadow;
   std::optional<ContactEventDissipation<M, T>> events;
   if constexpr (M::contact_law::reads_overlap_rate) events.emplace(sim);
-  if constexpr (spring || std::is_same_v<M, SpringBackground>)
+  if constexpr (std::is_same_v<M, Spring> || std::is_same_v<M, SpringBackground>)
     if (scheme == Scheme::velocity_verlet) shadow.emplace(sim);  // the shadow energy is velocity Verlet's
   for (long n = 0; n <= steps; ++n) {
     if (n) sim.step();
     const Snapshot<T> snap = snapshot(sim);
     tr.E.push_back(snap.kinetic_energy + snap.elastic_energy);
-    if (shadow) {
-      tr.shadow_correction.push_back(n ? shadow->correction_after_step() : 0.0);
-      if (spring)
-        tr.shadow_residual = std::max(tr.shadow_residual, std::abs(double(tr.E.back() - tr.E[0]) + tr.shadow_correction.back()) / double(tr.E[0]));
-    }
+    if (shadow) tr.shadow_correction.push_back(n ? shadow->correction_after_step() : 0.0);
     tr.D.push_back(snap.dissipation_rate);
     if (events) tr.event_dissipation.push_back(n ? events->after_step() : 0.0);
     tr.contacts_min = std::min(tr.contacts_min, snap.contacts);
@@ -265,12 +256,13 @@ template <class T> void check_second_order(const FccRecipe& recipe, int periods)
   // < 0.02 in the order), which holds in long double (floor ~1e-15) but not
   // in double: there the residual at h/2 is ~2e-10 against a floor of ~4e-12,
   // so the O(h^4) claim is checked in the extended precision only.
-  const double shadow_order = std::log2(coarse.shadow_residual / fine.shadow_residual);
-  RC_LOG() << "shadow residual " << coarse.shadow_residual << " (h), " << fine.shadow_residual << " (h/2), order "
+  const double coarse_shadow = shadow_residual(coarse), fine_shadow = shadow_residual(fine);
+  const double shadow_order = std::log2(coarse_shadow / fine_shadow);
+  RC_LOG() << "shadow residual " << coarse_shadow << " (h), " << fine_shadow << " (h/2), order "
            << shadow_order << "\n";
   Measurements::record("shadow energy order, persistent, " + std::string(precision_name<T>()), shadow_order);
   if (!(eps<T>() < T(1) / 100000000000000000)) return;  // double: not measurable (above)
-  RC_ASSERT(fine.shadow_residual > 100 * floor);
+  RC_ASSERT(fine_shadow > 100 * floor);
   RC_ASSERT(shadow_order >= 4 - (order_high - 2));
   RC_ASSERT(shadow_order <= 4 + (order_high - 2));
 }
@@ -338,19 +330,20 @@ RC_GTEST_PROP(Energy, CollidingPackingMatchesTheCrossingErrorModelInDouble, ()) 
   const Trace<double> fine = run<Spring>(s, p, period / (refinement * n), long(periods) * refinement * n);
   const double e_coarse = max_energy_error(coarse), e_fine = max_energy_error(fine);
   const double order = observed_order(e_coarse, e_fine, refinement);
-  const double residual_order = observed_order(coarse.shadow_residual, fine.shadow_residual, refinement);
+  const double coarse_shadow = shadow_residual(coarse), fine_shadow = shadow_residual(fine);
+  const double residual_order = observed_order(coarse_shadow, fine_shadow, refinement);
   RC_LOG() << "max |E - E0| / E0 = " << e_coarse << " (N = " << n << "), " << e_fine << " (N = " << refinement * n
-           << "), observed order " << order << "; residual after the error model " << coarse.shadow_residual << ", "
-           << fine.shadow_residual << ", observed order " << residual_order << "; contacts " << fine.contacts_min
+           << "), observed order " << order << "; residual after the error model " << coarse_shadow << ", "
+           << fine_shadow << ", observed order " << residual_order << "; contacts " << fine.contacts_min
            << ".." << fine.contacts_max << "\n";
   RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
   log_system(s);
   Measurements::record("energy order, colliding, N 20 -> 160 (not asserted)", order);
   Measurements::record("energy residual order after shadow + crossing jumps, colliding, N 20 -> 160", residual_order);
   Measurements::record("N^3 residual after shadow + crossing jumps, colliding, N = 160",
-                       fine.shadow_residual * std::pow(refinement * n, 3));
+                       fine_shadow * std::pow(refinement * n, 3));
   RC_ASSERT(fine.contacts_max > fine.contacts_min);  // contacts did open and close
-  RC_ASSERT(fine.shadow_residual > 100 * floor_of(fine, long(periods) * refinement * n));
+  RC_ASSERT(fine_shadow > 100 * floor_of(fine, long(periods) * refinement * n));
   RC_ASSERT(residual_order >= 2.5);
 }
 
