@@ -21,7 +21,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "support"))
-from docs_numbers import scientific  # noqa: E402
+from docs_pages import scientific, section  # noqa: E402
 from moduli_checks import check_cross_moduli_identity, check_probe_matches_hessian  # noqa: E402
 
 VERIDEM = sys.argv[1]
@@ -55,10 +55,7 @@ class DefaultScene(unittest.TestCase):
                                      text=True, cwd=cls.folder.name)
         scene = tomllib.loads(SCENE.read_text())
         cls.tau, cls.amplitude = scene["probes"]["unbalanced_force"], scene["probes"]["amplitude"]
-        doc = (ROOT / "docs" / "results.md").read_text()
-        start = doc.index("## The default scene")
-        end = doc.find("\n## ", start + 1)
-        cls.section = doc[start:end if end >= 0 else len(doc)]
+        cls.section = section((ROOT / "docs" / "results.md").read_text(), "The default scene")
 
     @classmethod
     def tearDownClass(cls):
@@ -71,8 +68,7 @@ class DefaultScene(unittest.TestCase):
     def test_the_docs_show_this_run(self):
         with h5py.File(self.output, "r") as f:
             probes, k_star = self.probes(f), float(f.attrs["k_star"])
-            lines = self.section.splitlines()
-            self.assertEqual([row for row in table_rows(probes, k_star) if row not in lines], [])
+            self.assertEqual([row for row in table_rows(probes, k_star) if row not in self.section.splitlines()], [])
             c_star = " and ".join(f"{c:.2f}" for c in probes["coordination_nonrattler"][()])
             self.assertIn(f"(C* = {c_star})", self.section)
             largest = np.max(np.abs(probes["moduli"][()] - probes["moduli_hessian"][()])) / k_star

@@ -23,7 +23,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "support"))
-from docs_numbers import power_of_ten, scientific  # noqa: E402
+from docs_pages import power_of_ten, scientific  # noqa: E402
 
 FIGURES = ROOT / "docs" / "figures"
 PAGE = (ROOT / "docs" / "accuracy-cost.md").read_text()

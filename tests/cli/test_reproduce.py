@@ -39,6 +39,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "support"))
 sys.path.insert(0, str(ROOT / "scripts"))
+from docs_pages import section  # noqa: E402
 from moduli_checks import check_cross_moduli_identity, check_probe_matches_hessian  # noqa: E402
 from h5_contents import contents  # noqa: E402
 import script_modules  # noqa: E402
@@ -127,10 +128,9 @@ class Reproduce(unittest.TestCase):
 
     def test_the_docs_show_these_claims(self):
         self.assertIsNotNone(self.report, self.outcome.stderr)
-        doc = (ROOT / "docs" / "reproduction.md").read_text()
-        section = doc[doc.index("## Reduced scale"):doc.index("## The cross moduli")].splitlines()
+        reduced = section((ROOT / "docs" / "reproduction.md").read_text(), "Reduced scale").splitlines()
         lines = [line for line in script_modules.load("plot-reproduction").markdown(self.report) if line]
-        self.assertEqual([line for line in lines if line not in section], [])
+        self.assertEqual([line for line in lines if line not in reduced], [])
 
     def test_the_record_gives_the_claims_of_the_folder(self):
         self.assertIsNotNone(self.report, self.outcome.stderr)

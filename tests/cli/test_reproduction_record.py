@@ -28,6 +28,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "support"))
+from docs_pages import section  # noqa: E402
 from moduli_checks import check_cross_moduli_identity, check_probe_matches_hessian  # noqa: E402
 
 RECORD = ROOT / "docs" / "data" / "reproduction-full.h5"
@@ -41,9 +42,8 @@ class FullScaleRecord(unittest.TestCase):
         self.assertEqual(claims.returncode, 0, claims.stderr)
         lines = [line for line in claims.stdout.splitlines() if line]
         self.assertGreater(len(lines), 15)
-        doc = DOC.read_text()
-        section = doc[doc.index("## Full scale"):doc.index("## Pictures")].splitlines()
-        self.assertEqual([line for line in lines if line not in section], [])
+        full = section(DOC.read_text(), "Full scale").splitlines()
+        self.assertEqual([line for line in lines if line not in full], [])
 
     def test_the_docs_name_the_commit_that_measured_it(self):
         with h5py.File(RECORD, "r") as f:
