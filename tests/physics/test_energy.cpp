@@ -303,7 +303,7 @@ RC_GTEST_PROP(Energy, EventSchemeIsAtLeastFourthOrderInLongDouble, ()) {
   check_event_scheme_order<long double>(*persistent_fcc_recipes(2), 6);
 }
 
-// 2. Contacts opening and closing (spring only), N = 20 against N = 160.
+// 2. Contacts opening and closing (spring only), N = 20 against N = 1280.
 // The energy error is still O(h^2), but its constant depends on where in a
 // step each contact starts and ends (the jumps J of ShadowEnergy, up to k
 // h^2 delta'^2 / 8 each): measured, N^2 err(N) varies non-monotonically by
@@ -312,22 +312,29 @@ RC_GTEST_PROP(Energy, EventSchemeIsAtLeastFourthOrderInLongDouble, ()) {
 // order window, or a bound C / N^2 from coarse N, both failed on it).  What
 // is asserted instead is the error model itself: after subtracting the
 // shadow term h^2 (H2_n - H2_0) and the predicted jump of every crossing,
-// the residual is O(h^3) (the other forces during a crossing step) plus the
-// smooth O(h^4): observed order >= 2.5 over the 8-fold refinement.  A wrong
-// jump formula or any unexplained O(h^2) effect leaves order 2; the 0.5
-// margin tolerates a factor 8^0.5 = 2.8 between the phase-dependent h^3
-// constants at the two h (measured: residual order 2.72 .. 3.33, N^3 times
-// the residual at N = 160 between 0.09 and 0.45 over the cases).
+// the residual is C(h) h^3 (the other forces during a crossing step, plus
+// the smooth O(h^4)), where C(h) is again phase-dependent: within one case,
+// N^3 times the residual at N = 20, 40, .., 1280 varies non-monotonically by
+// a factor rho <= 3.48 (800 cases).  So the observed order over a
+// refinement R lies within ln(rho) / ln(R) of 3, and an unexplained O(h^2)
+// effect (a wrong jump formula) gives an order within ln(rho) / ln(R) of 2;
+// the threshold 2.5, halfway, tells the two apart while rho < R^0.5.
+// R = 64 allows rho < 8, over twice the largest measured (R = 8 allowed
+// 2.83, and a case with rho = 3.0 failed it).  At N = 1280 the residual is
+// ~1e-10 E_0, only 4 .. 40 double floors, so the runs are in long double
+// (floor 2048 times lower).  Measured: residual order 2.77 .. 3.23 over
+// 800 cases; with either term of the jump formula left out, 1.82 .. 2.11.
 double observed_order(double coarse, double fine, int refinement) { return std::log(coarse / fine) / std::log(double(refinement)); }
 
-RC_GTEST_PROP(Energy, CollidingPackingMatchesTheCrossingErrorModelInDouble, ()) {
+RC_GTEST_PROP(Energy, CollidingPackingMatchesTheCrossingErrorModelInLongDouble, ()) {
+  using T = long double;
   const FccRecipe recipe = *colliding_fcc_recipes(2);
-  const System<double> s = build_fcc<double>(recipe);
-  const double period = period_of(s);
-  const auto p = params<Spring>(stiffness<double>(), 0.0, 0.0);
-  const int periods = 5, n = 20, refinement = 8;
-  const Trace<double> coarse = run<Spring>(s, p, period / n, long(periods) * n);
-  const Trace<double> fine = run<Spring>(s, p, period / (refinement * n), long(periods) * refinement * n);
+  const System<T> s = build_fcc<T>(recipe);
+  const T period = period_of(s);
+  const auto p = params<Spring>(stiffness<T>(), T(0), T(0));
+  const int periods = 5, n = 20, refinement = 64;
+  const Trace<T> coarse = run<Spring>(s, p, period / n, long(periods) * n);
+  const Trace<T> fine = run<Spring>(s, p, period / (refinement * n), long(periods) * refinement * n);
   const double e_coarse = max_energy_error(coarse), e_fine = max_energy_error(fine);
   const double order = observed_order(e_coarse, e_fine, refinement);
   const double coarse_shadow = shadow_residual(coarse), fine_shadow = shadow_residual(fine);
@@ -336,11 +343,11 @@ RC_GTEST_PROP(Energy, CollidingPackingMatchesTheCrossingErrorModelInDouble, ()) 
            << "), observed order " << order << "; residual after the error model " << coarse_shadow << ", "
            << fine_shadow << ", observed order " << residual_order << "; contacts " << fine.contacts_min
            << ".." << fine.contacts_max << "\n";
-  RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
+  RC_LOG() << std::hexfloat << "P = " << double(period) << " s, h = P / N\n" << std::defaultfloat;
   log_system(s);
-  Measurements::record("energy order, colliding, N 20 -> 160 (not asserted)", order);
-  Measurements::record("energy residual order after shadow + crossing jumps, colliding, N 20 -> 160", residual_order);
-  Measurements::record("N^3 residual after shadow + crossing jumps, colliding, N = 160",
+  Measurements::record("energy order, colliding, N 20 -> 1280 (not asserted)", order);
+  Measurements::record("energy residual order after shadow + crossing jumps, colliding, N 20 -> 1280", residual_order);
+  Measurements::record("N^3 residual after shadow + crossing jumps, colliding, N = 1280",
                        fine_shadow * std::pow(refinement * n, 3));
   RC_ASSERT(fine.contacts_max > fine.contacts_min);  // contacts did open and close
   RC_ASSERT(fine_shadow > 100 * floor_of(fine, long(periods) * refinement * n));
