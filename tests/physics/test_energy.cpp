@@ -29,13 +29,18 @@
 //    (gamma h / 2) delta'' delta' = d/dt [(gamma h / 4) delta'^2].  Measured:
 //    the raw residual's observed order tends to 1 (1.04 at N = 160), and the
 //    corrected residual R_c = E_n - E_0 + W_n - (h/4)(D_n - D_0) has order 2.
-//    -> R_c has observed order 2.
+//    (The dashpot's turning work of test 5, O(h), is there too but tiny:
+//    with the network's small tangential speeds it changed R_c at N = 1280
+//    by < 0.5 %, and R_c's order over N = 20 -> 1280 was 1.985 .. 2.025
+//    with or without it, 25 dashpot cases.)  -> R_c has observed order 2.
 //  * Dissipation with contacts opening and closing: the dashpot force
 //    gamma delta' jumps at contact start and end (delta' != 0 there); a jump
 //    inside a step gives an O(h) impulse error (theta - 1/2) h [F], and the
 //    trapezoid rule an O(h) error in W; these cancel to first order, and
 //    what remains first order is the (h/4) D correction cut at each contact's
-//    start and end (test 5).  -> with the event terms added, second order
+//    start and end, and the dashpot's reading of the half-step velocity
+//    along the current normal, which turns (test 5).  -> with the event
+//    terms and the turning work added, second order
 //    (first order with contact_end = "force"); with background dissipation
 //    alone, R_c minus the spring's crossing error model (shadow term and
 //    jumps) second order.
@@ -81,8 +86,9 @@ template <class T> struct Trace {
   // h^2 (H2_n - H2_0) minus the predicted crossing jumps so far [J]
   // (ShadowEnergy).
   std::vector<double> shadow_correction;
-  // Laws with a dashpot: ContactEventDissipation after every whole step [W].
-  std::vector<double> event_dissipation;
+  // Laws with a dashpot: ContactEventDissipation after every whole step [W],
+  // and the dashpot's turning rate (dashpot_turning_rate) [W].
+  std::vector<double> event_dissipation, turning_rate;
 };
 
 // Spring alone: max_n |S_n - S_0 - sum of predicted crossing jumps| / E_0,
@@ -128,6 +134,22 @@ template <class M, class T> class ContactEventDissipation {
   double total_ = 0;
 };
 
+// sum_c (f_n - f_elastic) |w_t|^2 / |l| over the contacts [W], w = v_j -
+// v_i and w_t its part normal to the contact's direction (test 5 explains
+// what it corrects).
+template <class M, class T> double dashpot_turning_rate(const Simulation<M, T>& sim) {
+  using Law = typename M::contact_law;
+  const System<T>& s = sim.system();
+  double out = 0;
+  for_each_contact<M>(s, sim.cells(), sim.params(), [&](std::size_t i, std::size_t j, const Vec3<T>&,
+                                                       const PairGeometry<T>& g, const T& f_n) {
+    const Vec3<T> w = s.particles.velocity[j] - s.particles.velocity[i];
+    const T nw = g.normal.dot(w);
+    out += double((f_n - Law::elastic_force(g, sim.params().contact)) * (w.squaredNorm() - nw * nw) / g.distance);
+  });
+  return out;
+}
+
 template <class M, class T>
 Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const T& h, long steps,
              Scheme scheme = Scheme::velocity_verlet) {
@@ -146,6 +168,7 @@ Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const
     if (shadow) tr.shadow_correction.push_back(n ? shadow->correction_after_step() : 0.0);
     tr.D.push_back(snap.dissipation_rate);
     if (events) tr.event_dissipation.push_back(n ? events->after_step() : 0.0);
+    if (events) tr.turning_rate.push_back(dashpot_turning_rate(sim));
     tr.contacts_min = std::min(tr.contacts_min, snap.contacts);
     tr.contacts_max = std::max(tr.contacts_max, snap.contacts);
     tr.dissipation_min = std::min(tr.dissipation_min, double(snap.dissipation_rate));
@@ -165,21 +188,24 @@ struct Balance {
   double raw = 0;        // max_n |E_n - E_0 + W_n| / E_0
   double corrected = 0;  // max_n |R_c| / E_0, R_c = E_n - E_0 + W_n - (h/4)(D_n - D_0)
   double shadowed = 0;   // max_n |R_c + shadow correction| / E_0 (traces that have it)
-  double with_events = 0;  // max_n |R_c + (h/4) event dissipation| / E_0 (traces that have it)
+  double with_events = 0;  // max_n |R_e| / E_0, R_e = R_c + (h/4) event dissipation - (h/2) turning work (traces that have them)
   double rise = 0;       // max_n (E_{n+1} - E_n), absolute [J]
 };
 
 template <class T> Balance balance(const Trace<T>& t, const T& h) {
   Balance b;
   T work = 0;
+  double turning = 0;
   for (std::size_t n = 1; n < t.E.size(); ++n) {
     work += h * (t.D[n - 1] + t.D[n]) / 2;  // trapezoid over every step
+    if (!t.turning_rate.empty()) turning += double(h) * (t.turning_rate[n - 1] + t.turning_rate[n]) / 2;
     const T raw = t.E[n] - t.E[0] + work;
     const T corrected = raw - h / 4 * (t.D[n] - t.D[0]);
     b.raw = std::max(b.raw, std::abs(double(raw / t.E[0])));
     b.corrected = std::max(b.corrected, std::abs(double(corrected / t.E[0])));
     if (!t.event_dissipation.empty())
-      b.with_events = std::max(b.with_events, std::abs((double(corrected) + double(h) / 4 * t.event_dissipation[n]) / double(t.E[0])));
+      b.with_events = std::max(b.with_events, std::abs((double(corrected) + double(h) / 4 * t.event_dissipation[n] -
+                                                        double(h) / 2 * turning) / double(t.E[0])));
     if (!t.shadow_correction.empty())
       b.shadowed = std::max(b.shadowed, std::abs((double(corrected) + t.shadow_correction[n]) / double(t.E[0])));
     b.rise = std::max(b.rise, double(t.E[n] - t.E[n - 1]));
@@ -481,7 +507,7 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 }
 
 // 5. Dissipation with contacts opening and closing, over an 8-fold
-// refinement of h, on the corrected residual R_c or on what each model's
+// refinement of h (64-fold for a dashpot ending at zero overlap), on the corrected residual R_c or on what each model's
 // error model leaves of it (the raw residual mixes the smooth first-order
 // term (h/4) dD with O(h^2) terms that can cancel at one N and not at
 // another: N |R| went 17.5, 17.5, 9.5, 9.8 at N = 20, 23, 27, 31 and 18.7
@@ -511,27 +537,47 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 //  * with a dashpot (contacts ending at zero overlap, the paper's law): the
 //    force gamma delta' jumps at contact start and end (delta' != 0 there).
 //    R_c is then first order (measured: N R_c falls steadily, 0.086 ->
-//    0.042 from N = 20 to 160), and the O(h) term is the one (h/4)(D_n -
-//    D_0) stands for, cut at the events: that correction integrates (gamma
-//    h / 2) delta'' delta' = d/dt [(gamma h / 4) delta'^2] over each contact
-//    while it lasts, so a contact that starts after t_0 or ends before t_n
-//    adds (h/4)(d_end - d_start), d = gamma delta'^2 its dissipation rate at
-//    its ends, which D_n - D_0 leaves out.  R_e = R_c + (h/4)(sum over
-//    started contacts of d_start - sum over ended ones of d_end)
-//    (ContactEventDissipation, d read at the first and last whole step in
-//    contact: O(h) from the event, an O(h^2) error).  The event step's
-//    other O(h) errors cancel: for a force that jumps from 0 to gamma
-//    delta' at phase theta of the step, the kicks' trapezoid applies an
-//    impulse (theta - 1/2) h gamma delta' too large against the motion,
-//    an energy error -(theta - 1/2) h gamma delta'^2, and W's trapezoid
-//    over the step errs by +(theta - 1/2) h gamma delta'^2 (1D, first
-//    order).  What is left is O(h^2) with a phase-dependent constant (test
-//    2's kind): asserted over N = 20 -> 160, observed order >= 1.5 (the
-//    0.5 margin tolerates a factor 8^0.5 = 2.8 between the constants at
-//    the two h, as test 2).  Measured (six seeds, 2026-12-24): 1.70 .. 2.22
-//    over 599 cases with the dashpot, 1.79 .. 2.06 over 72 of the paper's
-//    law (dashpot and background); R_c alone 1.12 .. 2.03, below 1.5 in
-//    44 % of them, so leaving the event terms out fails.
+//    0.042 from N = 20 to 160), with two O(h) terms left:
+//    - the events.  (h/4)(D_n - D_0) stands for the integral of (gamma h /
+//      2) delta'' delta' = d/dt [(gamma h / 4) delta'^2] over each contact
+//      while it lasts, so a contact that starts after t_0 or ends before t_n
+//      adds (h/4)(d_end - d_start), d = gamma delta'^2 its dissipation rate
+//      at its ends, which D_n - D_0 leaves out: the event dissipation
+//      (ContactEventDissipation, d read at the first and last whole step in
+//      contact: an O(h^2) error).  The event step's other O(h) errors
+//      cancel: for a force that jumps from 0 to gamma delta' at phase theta
+//      of the step, the kicks' trapezoid applies an impulse (theta - 1/2) h
+//      gamma delta' too large against the motion, an energy error -(theta -
+//      1/2) h gamma delta'^2, and W's trapezoid over the step errs by
+//      +(theta - 1/2) h gamma delta'^2 (1D, first order).
+//    - the turning of the normal.  The dashpot reads the half-step velocity
+//      w(t - h/2) along the normal n(t) of the current positions, -n(t) .
+//      w(t - h/2) = delta' + (h/2) n . w', whereas the overlap rate half a
+//      step back, the lag that (h/4) D accounts for, is delta' - (h/2)
+//      delta'' = delta' + (h/2) (n . w' + n' . w), and n' . w = |w_t|^2 /
+//      |l| (w_t: w's part normal to n).  So the dashpot force is smaller by
+//      gamma (h/2) |w_t|^2 / |l|, the pair loses less energy by that times
+//      delta', and E_n - E_0 + W_n gains the turning work (h/2) int sum_c
+//      (f_n - f_elastic) |w_t|^2 / |l| dt (dashpot_turning_rate, by the
+//      trapezoid over the whole steps).  It is not a total derivative; over
+//      a contact that starts and ends at zero overlap with a steady w_t it
+//      nearly cancels (int delta' dt = 0), so isolated collisions hardly
+//      show it (one pair, head-on or oblique: R_c plus the event terms is
+//      O(h^2) alone), but a packing's contacts that open from an initial
+//      overlap do not: in the packings here N (R_c + the event terms)
+//      tends to 0.002 .. 0.005 as N -> 5120, against 0.04 .. 0.09 for N R_c.
+//    R_e = R_c + (h/4)(sum over started contacts of d_start - sum over
+//    ended ones of d_end) - (turning work) is then O(h^2) with a
+//    phase-dependent constant (test 2's kind), and the constant moves
+//    little: N^2 R_e at N = 20, 40, .., 1280 varies within one case by a
+//    factor rho <= 1.56 (425 cases, 2026-12-24), so the observed order
+//    over N = 20 -> 1280 lies within ln(rho) / ln(64) <= 0.11 of 2:
+//    asserted, test 1's window [1.8, 2.2] (it allows rho < 64^0.2 = 2.3).
+//    Measured (two seeds, 2026-12-24): 1.942 .. 2.047 over 372 cases with
+//    the dashpot, 1.970 .. 2.040 over 53 of the paper's law (dashpot and
+//    background).  Without the turning work the order over N = 20 -> 1280
+//    was 1.53 .. 2.02 (median 1.90), and ctest's seed fails; without the
+//    event terms as well, R_c is first order.
 //  * with a dashpot and contact_end = "force": the contact's force reaches
 //    zero continuously, but the clamped contact keeps dissipating -k delta
 //    delta' with no dashpot lag, which neither (h/4) D nor the event terms
@@ -545,7 +591,7 @@ template <class M> void check_colliding_balance(const System<double>& s, const D
   constexpr bool force_end = std::is_same_v<M, SpringDashpotForceEnd>;
   const double period = period_of(s);
   const auto p = params<M>(stiffness<double>(), c.gamma_tenths / 10.0, c.gamma_b_tenths / 10.0);
-  const int periods = 5, n = background_only ? 160 : 20, refinement = 8;
+  const int periods = 5, n = background_only ? 160 : 20, refinement = background_only || force_end ? 8 : 64;
   const Trace<double> coarse = run<M>(s, p, period / n, long(periods) * n);
   const Trace<double> fine = run<M>(s, p, period / (refinement * n), long(periods) * refinement * n);
   const Balance bc = balance(coarse, period / n), bf = balance(fine, period / (refinement * n));
@@ -562,7 +608,7 @@ template <class M> void check_colliding_balance(const System<double>& s, const D
   RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
   log_system(s, effects_of(c));
   Measurements::record(std::string("balance order of ") + name + ", colliding, " +
-                           (background_only ? "background only, N 160 -> 1280" : force_end ? "dashpot, force end, N 20 -> 160" : "dashpot, N 20 -> 160"),
+                           (background_only ? "background only, N 160 -> 1280" : force_end ? "dashpot, force end, N 20 -> 160" : "dashpot, N 20 -> 1280"),
                        order);
   RC_ASSERT(coarse.dissipation_min >= 0.0);
   RC_ASSERT(fine.dissipation_min >= 0.0);
@@ -570,11 +616,11 @@ template <class M> void check_colliding_balance(const System<double>& s, const D
   // 100 floors for R_s at N = 1280 (as for the O(h^3) and O(h^4) residuals:
   // 1 % noise moves the order over 8-fold refinement by < 0.005), 1000 for the others.
   RC_ASSERT(residual(bf) > (background_only ? 100 : 1000) * floor_of(fine, long(periods) * refinement * n));
-  if (background_only) {
+  if (force_end) {
+    RC_ASSERT(order >= 0.8);
+  } else {
     RC_ASSERT(order >= order_low);
     RC_ASSERT(order <= order_high);
-  } else {
-    RC_ASSERT(order >= (force_end ? 0.8 : 1.5));
   }
 }
 
