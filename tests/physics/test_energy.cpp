@@ -135,8 +135,8 @@ template <class M, class T> class ContactEventDissipation {
 };
 
 // sum_c (f_n - f_elastic) |w_t|^2 / |l| over the contacts [W], w = v_j -
-// v_i and w_t its part normal to the contact's direction (test 5 explains
-// what it corrects).
+// v_i and w_t = w - (n.w) n its part perpendicular to the contact's
+// direction n (a box at rest; test 5 explains what it corrects).
 template <class M, class T> double dashpot_turning_rate(const Simulation<M, T>& sim) {
   using Law = typename M::contact_law;
   const System<T>& s = sim.system();
@@ -555,7 +555,7 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 //      w(t - h/2) = delta' + (h/2) n . w', whereas the overlap rate half a
 //      step back, the lag that (h/4) D accounts for, is delta' - (h/2)
 //      delta'' = delta' + (h/2) (n . w' + n' . w), and n' . w = |w_t|^2 /
-//      |l| (w_t: w's part normal to n).  So the dashpot force is smaller by
+//      |l| (w_t = w - (n.w) n, perpendicular to n).  So the dashpot force is smaller by
 //      gamma (h/2) |w_t|^2 / |l|, the pair loses less energy by that times
 //      delta', and E_n - E_0 + W_n gains the turning work (h/2) int sum_c
 //      (f_n - f_elastic) |w_t|^2 / |l| dt (dashpot_turning_rate, by the
@@ -583,8 +583,11 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 //    delta' with no dashpot lag, which neither (h/4) D nor the event terms
 //    describe (with them the order measured 0.14 .. 2.04).  Asserted, on
 //    R_c: at least first order, observed order >= 0.8 (the 0.2 margin
-//    tolerates a factor 1.52 in the phase-dependent O(h) constant;
-//    measured 1.12 .. 1.99).
+//    tolerates the O(h) constant growing by a factor 1.52 from N = 20 to
+//    160; measured, it falls in every case: N R_c at N = 160 is below its
+//    value at N = 20 in all 188 cases of two seeds, order 1.22 .. 1.96, as
+//    R_c approaches its first-order limit from above; six seeds earlier:
+//    1.12 .. 1.99).
 // D >= 0 at every sample in both runs.
 template <class M> void check_colliding_balance(const System<double>& s, const DissipativeCase& c) {
   constexpr bool background_only = std::is_same_v<M, SpringBackground>;
