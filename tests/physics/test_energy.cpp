@@ -86,8 +86,8 @@ template <class T> struct Trace {
   // h^2 (H2_n - H2_0) minus the predicted crossing jumps so far [J]
   // (ShadowEnergy).
   std::vector<double> shadow_correction;
-  // Laws with a dashpot: ContactEventDissipation after every whole step [W],
-  // and the dashpot's turning rate (dashpot_turning_rate) [W].
+  // Laws with a dashpot: the event dissipation and the turning rate of
+  // DashpotErrorTerms after every whole step [W].
   std::vector<double> event_dissipation, turning_rate;
 };
 
@@ -100,13 +100,19 @@ template <class T> double shadow_residual(const Trace<T>& t) {
   return m;
 }
 
-// The dissipation rate d_c = (f_n - f_elastic) delta' of each contact at
-// the first whole step it is in contact, summed over the contacts that
-// started, minus d_c at the last whole step, summed over those that ended,
-// since the start of the run [W] (test 5 explains what it corrects).
-template <class M, class T> class ContactEventDissipation {
+// The two first-order terms of a dashpot that (h/4)(D_n - D_0) leaves out
+// (test 5 explains both), from one walk over the contacts per whole step:
+//  * event dissipation: the dissipation rate d_c = (f_n - f_elastic) delta'
+//    of each contact at the first whole step it is in contact, summed over
+//    the contacts that started, minus d_c at the last whole step, summed
+//    over those that ended, since the start of the run [W];
+//  * turning rate: sum_c (f_n - f_elastic) |w_t|^2 / |l| over the contacts
+//    of the current state [W], w = v_j - v_i and w_t = w - (n.w) n its part
+//    perpendicular to the contact's direction n (a box at rest).
+template <class M, class T> class DashpotErrorTerms {
  public:
-  explicit ContactEventDissipation(const Simulation<M, T>& sim) : sim_(sim) { pairs_ = contacts(); }
+  explicit DashpotErrorTerms(const Simulation<M, T>& sim) : sim_(sim) { pairs_ = contacts(); }
+  // Walks the state after a step: the event dissipation so far.
   double after_step() {
     auto now = contacts();
     for_each_contact_change(
@@ -114,16 +120,25 @@ template <class M, class T> class ContactEventDissipation {
     pairs_ = std::move(now);
     return total_;
   }
+  // Of the state walked last (the initial one before any after_step).
+  double turning_rate() const { return turning_rate_; }
 
  private:
   using Pairs = std::vector<std::pair<std::pair<std::size_t, std::size_t>, double>>;
-  Pairs contacts() const {
+  // The contacts with their d_c, sorted by pair; sets turning_rate_.
+  Pairs contacts() {
     using Law = typename M::contact_law;
     const auto& p = sim_.params();
+    const System<T>& s = sim_.system();
     Pairs out;
-    for_each_contact<M>(sim_.system(), sim_.cells(), p, [&](std::size_t i, std::size_t j, const Vec3<T>&,
-                                                           const PairGeometry<T>& g, const T& f_n) {
-      out.push_back({{i, j}, double((f_n - Law::elastic_force(g, p.contact)) * g.overlap_rate)});
+    turning_rate_ = 0;
+    for_each_contact<M>(s, sim_.cells(), p, [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
+                                                const T& f_n) {
+      const T dashpot = f_n - Law::elastic_force(g, p.contact);
+      const Vec3<T> w = s.particles.velocity[j] - s.particles.velocity[i];
+      const T nw = g.normal.dot(w);
+      out.push_back({{i, j}, double(dashpot * g.overlap_rate)});
+      turning_rate_ += double(dashpot * (w.squaredNorm() - nw * nw) / g.distance);
     });
     std::sort(out.begin(), out.end());
     return out;
@@ -131,24 +146,8 @@ template <class M, class T> class ContactEventDissipation {
 
   const Simulation<M, T>& sim_;
   Pairs pairs_;
-  double total_ = 0;
+  double total_ = 0, turning_rate_ = 0;
 };
-
-// sum_c (f_n - f_elastic) |w_t|^2 / |l| over the contacts [W], w = v_j -
-// v_i and w_t = w - (n.w) n its part perpendicular to the contact's
-// direction n (a box at rest; test 5 explains what it corrects).
-template <class M, class T> double dashpot_turning_rate(const Simulation<M, T>& sim) {
-  using Law = typename M::contact_law;
-  const System<T>& s = sim.system();
-  double out = 0;
-  for_each_contact<M>(s, sim.cells(), sim.params(), [&](std::size_t i, std::size_t j, const Vec3<T>&,
-                                                       const PairGeometry<T>& g, const T& f_n) {
-    const Vec3<T> w = s.particles.velocity[j] - s.particles.velocity[i];
-    const T nw = g.normal.dot(w);
-    out += double((f_n - Law::elastic_force(g, sim.params().contact)) * (w.squaredNorm() - nw * nw) / g.distance);
-  });
-  return out;
-}
 
 template <class M, class T>
 Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const T& h, long steps,
@@ -157,8 +156,8 @@ Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const
   Trace<T> tr;
   tr.E.reserve(steps + 1), tr.D.reserve(steps + 1);
   std::optional<ShadowEnergy<M, T>> shadow;
-  std::optional<ContactEventDissipation<M, T>> events;
-  if constexpr (M::contact_law::reads_overlap_rate) events.emplace(sim);
+  std::optional<DashpotErrorTerms<M, T>> dashpot;
+  if constexpr (M::contact_law::reads_overlap_rate) dashpot.emplace(sim);
   if constexpr (std::is_same_v<M, Spring> || std::is_same_v<M, SpringBackground>)
     if (scheme == Scheme::velocity_verlet) shadow.emplace(sim);  // the shadow energy is velocity Verlet's
   for (long n = 0; n <= steps; ++n) {
@@ -167,8 +166,10 @@ Trace<T> run(const System<T>& s0, const typename M::template Params<T>& p, const
     tr.E.push_back(snap.kinetic_energy + snap.elastic_energy);
     if (shadow) tr.shadow_correction.push_back(n ? shadow->correction_after_step() : 0.0);
     tr.D.push_back(snap.dissipation_rate);
-    if (events) tr.event_dissipation.push_back(n ? events->after_step() : 0.0);
-    if (events) tr.turning_rate.push_back(dashpot_turning_rate(sim));
+    if (dashpot) {
+      tr.event_dissipation.push_back(n ? dashpot->after_step() : 0.0);
+      tr.turning_rate.push_back(dashpot->turning_rate());
+    }
     tr.contacts_min = std::min(tr.contacts_min, snap.contacts);
     tr.contacts_max = std::max(tr.contacts_max, snap.contacts);
     tr.dissipation_min = std::min(tr.dissipation_min, double(snap.dissipation_rate));
@@ -543,7 +544,7 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 //      while it lasts, so a contact that starts after t_0 or ends before t_n
 //      adds (h/4)(d_end - d_start), d = gamma delta'^2 its dissipation rate
 //      at its ends, which D_n - D_0 leaves out: the event dissipation
-//      (ContactEventDissipation, d read at the first and last whole step in
+//      (DashpotErrorTerms, d read at the first and last whole step in
 //      contact: an O(h^2) error).  The event step's other O(h) errors
 //      cancel: for a force that jumps from 0 to gamma delta' at phase theta
 //      of the step, the kicks' trapezoid applies an impulse (theta - 1/2) h
@@ -555,11 +556,11 @@ RC_GTEST_PROP(Energy, DissipatedWorkBalancesToSecondOrderInLongDouble, ()) {
 //      w(t - h/2) = delta' + (h/2) n . w', whereas the overlap rate half a
 //      step back, the lag that (h/4) D accounts for, is delta' - (h/2)
 //      delta'' = delta' + (h/2) (n . w' + n' . w), and n' . w = |w_t|^2 /
-//      |l| (w_t = w - (n.w) n, perpendicular to n).  So the dashpot force is smaller by
-//      gamma (h/2) |w_t|^2 / |l|, the pair loses less energy by that times
-//      delta', and E_n - E_0 + W_n gains the turning work (h/2) int sum_c
-//      (f_n - f_elastic) |w_t|^2 / |l| dt (dashpot_turning_rate, by the
-//      trapezoid over the whole steps).  It is not a total derivative; over
+//      |l| (w_t = w - (n.w) n, perpendicular to n).  So the dashpot force
+//      is smaller by gamma (h/2) |w_t|^2 / |l|, the pair loses less energy
+//      by that times delta', and E_n - E_0 + W_n gains the turning work
+//      (h/2) int sum_c (f_n - f_elastic) |w_t|^2 / |l| dt (DashpotErrorTerms,
+//      by the trapezoid over the whole steps).  It is not a total derivative; over
 //      a contact that starts and ends at zero overlap with a steady w_t it
 //      nearly cancels (int delta' dt = 0), so isolated collisions hardly
 //      show it (one pair, head-on or oblique: R_c plus the event terms is
@@ -611,7 +612,8 @@ template <class M> void check_colliding_balance(const System<double>& s, const D
   RC_LOG() << std::hexfloat << "P = " << period << " s, h = P / N\n" << std::defaultfloat;
   log_system(s, effects_of(c));
   Measurements::record(std::string("balance order of ") + name + ", colliding, " +
-                           (background_only ? "background only, N 160 -> 1280" : force_end ? "dashpot, force end, N 20 -> 160" : "dashpot, N 20 -> 1280"),
+                           (background_only ? "background only" : force_end ? "dashpot, force end" : "dashpot") + ", N " +
+                           std::to_string(n) + " -> " + std::to_string(refinement * n),
                        order);
   RC_ASSERT(coarse.dissipation_min >= 0.0);
   RC_ASSERT(fine.dissipation_min >= 0.0);
