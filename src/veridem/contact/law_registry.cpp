@@ -5,11 +5,12 @@
 namespace veridem {
 
 namespace {
-template <EffectRole R> std::string names_with_role() {
-  std::string out;
-  [&]<class... E>(TypeList<E...>) { ((out += (out.empty() ? "'" : ", '") + std::string(E::name) + "'"), ...); }(
-      WithRole<R, Effects>{});
-  return out;
+// Appends "'a', 'b'", the names of the effects with role R, to a message.
+template <EffectRole R> void append_names_with_role(std::string& message) {
+  bool first = true;
+  [&]<class... E>(TypeList<E...>) {
+    ((message += first ? "'" : ", '", message += E::name, message += "'", first = false), ...);
+  }(WithRole<R, Effects>{});
 }
 
 template <EffectRole R> std::size_t count_with_role(const std::vector<std::string>& effects) {
@@ -22,11 +23,16 @@ template <EffectRole R> std::size_t count_with_role(const std::vector<std::strin
 }  // namespace
 
 ModelChoice select_model(const std::vector<std::string>& effects, std::string_view contact_end) {
-  if (count_with_role<EffectRole::spring>(effects) != 1)
-    return {0, "a model needs exactly one spring (" + names_with_role<EffectRole::spring>() + ")"};
-  if (contact_end == EndAtZeroForce::name && count_with_role<EffectRole::damper>(effects) == 0)
-    return {0, "contact_end = \"force\" only differs from \"overlap\" with a damper (" +
-                   names_with_role<EffectRole::damper>() + "; a spring alone is never tensile); remove it or add one"};
+  if (count_with_role<EffectRole::spring>(effects) != 1) {
+    std::string why = "a model needs exactly one spring (";
+    append_names_with_role<EffectRole::spring>(why);
+    return {0, why + ")"};
+  }
+  if (contact_end == EndAtZeroForce::name && count_with_role<EffectRole::damper>(effects) == 0) {
+    std::string why = "contact_end = \"force\" only differs from \"overlap\" with a damper (";
+    append_names_with_role<EffectRole::damper>(why);
+    return {0, why + "; a spring alone is never tensile); remove it or add one"};
+  }
   std::vector<std::string_view> wanted(effects.begin(), effects.end());
   std::sort(wanted.begin(), wanted.end());
   std::size_t index = 0;

@@ -112,6 +112,7 @@ template <class T> class StiffnessSolver {
     }
     if (route_ == SolveRoute::refined) {
       if (std::optional<VectorOf<T>> u = refine(b)) return *u;
+      chol_.reset();
       fall_back();
     }
     return ldlt_->solve(b);
@@ -146,8 +147,9 @@ template <class T> class StiffnessSolver {
     }
   }
 
+  // Callers release the double factor first where one was made (resetting an
+  // optional never engaged trips a GCC 12 false warning, docs/building.md).
   void fall_back() {
-    chol_.reset();
     ldlt_.emplace(h_);
     route_ = SolveRoute::ldlt;
   }

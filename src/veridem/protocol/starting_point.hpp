@@ -84,9 +84,9 @@ template <class M, class T> Start<T> starting_point(const Scene& scene, const ty
       s.dt = time_step<M>(scene, s.system.particles, params, file);
     } else {
       s.dt = from_decimal<T>(run.read_string_attribute("/", "dt"));
-      std::optional<T> seconds = s.dt;
+      const std::optional<T> seconds = s.dt, no_divisor;
       const T m_min = *std::min_element(s.system.particles.mass.begin(), s.system.particles.mass.end());
-      if (resolve_time_step<typename M::contact_law>(seconds, std::optional<T>(), m_min, params.contact).problem !=
+      if (resolve_time_step<typename M::contact_law>(seconds, no_divisor, m_min, params.contact).problem !=
           TimeStepProblem::none)
         throw std::invalid_argument(scene.path + ": the time step " + to_decimal(s.dt) + " s of " + file +
                                     " exceeds the stability limit 2/omega0 of its lightest pair under this scene's law");
