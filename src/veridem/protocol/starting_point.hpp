@@ -84,7 +84,8 @@ template <class M, class T> Start<T> starting_point(const Scene& scene, const ty
       s.dt = time_step<M>(scene, s.system.particles, params, file);
     } else {
       s.dt = from_decimal<T>(run.read_string_attribute("/", "dt"));
-      const std::optional<T> seconds = s.dt, no_divisor;
+      const std::optional<T> seconds = s.dt;
+      const std::optional<T> no_divisor;  // named: GCC 12 falsely warns on an empty temporary (docs/building.md)
       const T m_min = *std::min_element(s.system.particles.mass.begin(), s.system.particles.mass.end());
       if (resolve_time_step<typename M::contact_law>(seconds, no_divisor, m_min, params.contact).problem !=
           TimeStepProblem::none)
