@@ -1,6 +1,7 @@
 """`veridem check` end to end on the synthetic fixture (golden_fixture.py):
 the table, the summary line, the JSON object of docs/golden-format.md and
-the exit statuses; and the same judgement as golden/python/veridem_golden.py.
+the exit statuses (a report that cannot be written, a reader that leaves or
+reads slowly); and the same judgement as golden/python/veridem_golden.py.
 
     /usr/bin/python3 test_check_cli.py VERIDEM
 """
@@ -8,6 +9,7 @@ import json
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 from pathlib import Path
 
@@ -130,6 +132,42 @@ class CheckCommand(unittest.TestCase):
                                 capture_output=True, text=True, timeout=60)
         self.assertEqual(result.returncode, 2)
         self.assertIn("nowhere: no such directory", result.stderr)
+
+    def test_a_failed_write_of_the_report_exits_2(self):
+        """A full disk must not leave a cut-off report behind a success status."""
+        with open("/dev/full", "w") as full:
+            result = subprocess.run([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "golden")],
+                                    stdout=full, stderr=subprocess.PIPE, text=True, timeout=60)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("writing to the standard output failed", result.stderr)
+
+    def add_unknown_quantities(self, count):
+        """A report longer than a pipe holds (64 KiB): one unknown line per quantity."""
+        with h5py.File(self.candidate, "r+") as f:
+            for k in range(count):
+                f[f"cases/collision-head-on/not_a_quantity_{k}"] = 1.0
+
+    def test_a_reader_that_stops_early_is_not_a_damaged_file(self):
+        """`veridem check ... | head -1`: the command ends as any program whose reader left (SIGPIPE),
+        not with the crash message of a damaged file."""
+        self.add_unknown_quantities(3000)
+        check = subprocess.Popen([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "golden")],
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.assertTrue(check.stdout.readline().startswith("candidate "))
+        check.stdout.close()
+        _, err = check.communicate(timeout=60)
+        self.assertIn(check.returncode, (1, -13))  # the verdict, or SIGPIPE if it was still writing
+        self.assertEqual(err, "")
+
+    def test_a_slow_reader_does_not_count_against_the_time_limit(self):
+        """--time-limit bounds the reading of the files; a pager read for longer is no damaged file."""
+        self.add_unknown_quantities(3000)
+        check = subprocess.Popen([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "golden"),
+                                  "--time-limit", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(2.5)
+        out, err = check.communicate(timeout=60)
+        self.assertEqual((check.returncode, err), (1, ""))
+        self.assertEqual(out.splitlines()[-1], "7 passed, 3000 failed, 0 skipped")
 
     @unittest.skipUnless(PYTHON_MODULE.exists(), "no golden/python module")
     def test_the_python_module_judges_alike(self):

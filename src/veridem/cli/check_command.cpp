@@ -25,7 +25,8 @@ Command add_check_command(CLI::App& app) {
   CLI::App* check = app.add_subcommand("check", "Check a candidate file's values against the golden datasets.");
   check->footer(
       "Exit status: 0 when every compared value passes (and one was compared), 1 when one fails or\n"
-      "nothing was compared, 2 when a file is malformed.  docs/golden-format.md describes both formats.\n"
+      "nothing was compared, 2 when a file is malformed or the report cannot be written.\n"
+      "docs/golden-format.md describes both formats.\n"
       "Example:\n  veridem check candidate.h5 --golden golden/v1");
   check->add_option("candidate", args->candidate, "Candidate file (HDF5, format veridem-candidate)")->required();
   check->add_option("--golden", args->golden, "Folder of golden files (every *.h5 in it)")->capture_default_str();

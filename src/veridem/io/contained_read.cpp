@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <string>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,21 +40,54 @@ int with_alarm(const std::string& file, unsigned seconds, const std::string& hin
   return status;
 }
 
+// Everything the child wrote to standard output, read until it closes the
+// pipe (it has ended).  Read as it comes, so the child never waits for this
+// process's reader: a slow or closed reader cannot run out its time limit.
+std::string read_until_closed(int fd) {
+  std::string text;
+  char chunk[65536];
+  for (;;) {
+    const ssize_t n = read(fd, chunk, sizeof chunk);
+    if (n > 0) text.append(chunk, static_cast<std::size_t>(n));
+    else if (n == 0 || errno != EINTR) return text;
+  }
+}
+
+// The relayed output, or an error naming the failure (a full disk, a closed file).
+int relay(const std::string& text, int status) {
+  if (std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0) return status;
+  std::fprintf(stderr, "veridem: error: writing to the standard output failed: %s\n", std::strerror(errno));
+  return 2;
+}
+
 }  // namespace
 
 int run_contained(const std::string& file, unsigned time_limit_s, const std::string& limit_hint, const std::function<int()>& body) {
   std::fflush(nullptr);
+  int out[2];
+  if (pipe(out) != 0) return with_alarm(file, time_limit_s, limit_hint, body);  // no pipe to be had: read here
   const pid_t child = fork();
-  if (child < 0) return with_alarm(file, time_limit_s, limit_hint, body);  // no child to be had: read here
+  if (child < 0) {  // no child to be had: read here
+    close(out[0]);
+    close(out[1]);
+    return with_alarm(file, time_limit_s, limit_hint, body);
+  }
   if (child == 0) {
+    close(out[0]);
+    dup2(out[1], STDOUT_FILENO);
+    close(out[1]);
     const int status = with_alarm(file, time_limit_s, limit_hint, body);
     std::fflush(nullptr);
     _exit(status);
   }
+  close(out[1]);
+  const std::string text = read_until_closed(out[0]);
+  close(out[0]);
   int status = 0;
   while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFEXITED(status)) return relay(text, WEXITSTATUS(status));
+  // What a crashed child wrote is dropped: no half-written report.
   std::fprintf(stderr, "veridem: error: %s: the HDF5 library crashed while reading it (signal %d): a damaged file\n",
                file.c_str(), WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   return 2;
