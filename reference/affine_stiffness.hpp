@@ -17,7 +17,7 @@
 //            - (delta_ik s_jl + delta_jl s_ik + delta_il s_jk + delta_jk s_il)/2
 //            + s_ij delta_kl,                                                 (A2)
 //   s = sigma0 the stress before the increment; C is symmetric in ij and in kl
-//   (not in general under ij <-> kl). This is the §3 formula
+//   (not in general under ij <-> kl). Its stress terms are
 //   -(delta_ik s_lj + s_ik delta_jl) symmetrised in kl, + s_ij delta_kl.
 // Voigt (affine) moduli, the isotropic projections of (A2), valid for any network:
 //   K_aff = C_iijj/9                = (1/9V) sum_c k l^2 + (2/3) p0,          (A3)

@@ -1,5 +1,5 @@
 // The head-on collision that `veridem collide` sets up, computed from its
-// documented parameters alone (docs/verification.md, "Independent inputs"),
+// documented parameters alone (docs/verification.md, "Contacts, collisions, time step"),
 // never from the simulator's state:
 //
 //   masses        m_i = (4/3) pi r_i^3 rho                         (collision_model.hpp)

@@ -1,5 +1,5 @@
 // Micro-macro identities for a contact network and the deviatoric magnitude
-// of eq. (1) of the paper (effective-moduli-pure-shear). SI units.
+// of eq. (1) of the paper (docs/model.md, "Observables"). SI units.
 //
 //   P   = tr(sigma)/3 = (1/3V) sum_c f_c l_c                 (pressure, compression > 0)
 //   F_v = tr F = (1/V) sum_p V_p C_p                          (F = (1/V) sum_p V_p sum_{c in p} n n,

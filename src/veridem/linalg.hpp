@@ -10,8 +10,8 @@ namespace veridem {
 template <class T> using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <class T> using Mat3 = Eigen::Matrix<T, 3, 3>;
 
-// Exact element-wise conversion between precisions.  Widening is exact;
-// narrowing rounds once, to nearest.
+// Element-wise conversion between precisions: widening is exact, narrowing
+// rounds once, to nearest.
 template <class To, class From> Vec3<To> convert(const Vec3<From>& v) {
   return Vec3<To>(To(v.x()), To(v.y()), To(v.z()));
 }

@@ -57,7 +57,8 @@ template <class T> T from_decimal(const std::string& text) {
   }
 }
 
-// Shortest decimal text that reads back to the same value (max_digits10 digits).
+// Decimal text that reads back to the same value: scientific notation with
+// max_digits10 digits after the point (one more than needed, not the shortest).
 std::string to_decimal(float x);
 std::string to_decimal(double x);
 std::string to_decimal(long double x);

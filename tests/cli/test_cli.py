@@ -136,6 +136,17 @@ class Run(unittest.TestCase):
             self.assertAlmostEqual(series["volume_fraction"][-1], 0.5, delta=1e-12)
             self.assertEqual(series["pressure"].attrs["units"], "Pa")
 
+    def test_the_printed_stress_unit_is_the_laws(self):
+        """k* is k/(2<r>) for the linear spring and E* for Hertz (docs/model.md): the summary line says which."""
+        linear = self.write_scene(SMALL_SCENE.format(precision="double"), "linear.toml")
+        self.assertIn("k* = k/(2<r>) = 5e+10 Pa", veridem("run", linear, "-o", self.path("linear.h5"), "-q").stdout)
+        hertz_text = (SMALL_SCENE.format(precision="double")
+                      .replace("linear_spring = { k = 1e8 }\nnormal_dashpot = { gamma = 1 }\n",
+                               "hertz_spring = { effective_modulus = 7.5e8 }\n")
+                      .replace("tc_divisor = 50", "seconds = 2e-8"))
+        hertz = self.write_scene(hertz_text, "hertz.toml")
+        self.assertIn("k* = E* = 7.5e+08 Pa", veridem("run", hertz, "-o", self.path("hertz.h5"), "-q").stdout)
+
     def test_same_scene_gives_a_byte_identical_file(self):
         scene = self.write_scene(SMALL_SCENE.format(precision="double"))
         veridem("run", scene, "-o", self.path("a.h5"), "-q")

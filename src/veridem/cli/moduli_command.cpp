@@ -1,5 +1,6 @@
 // veridem moduli STATE.h5 | --lattice fcc|bcc|hcp|sc: the four moduli of eq. (3),
-// normalised by k* = k / (2 <r>).
+// normalised by the law's stress unit k* (k / (2 <r>) for the linear spring;
+// docs/model.md, "Observables").
 #include "veridem/cli/commands.hpp"
 #include "veridem/app/measure.hpp"
 

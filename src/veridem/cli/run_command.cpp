@@ -47,8 +47,9 @@ int read_inputs_contained(const Scene& scene, const std::string& checkpoint, con
 }
 
 void print_summary(const Scene& scene, const RunSummary& s, const std::string& output) {
-  std::printf("scene %s: %s precision, dt = %.6g s, k* = k/(2<r>) = %.6g Pa\n", scene.path.c_str(),
-              std::string(precision_names[static_cast<int>(scene.precision)]).c_str(), s.dt, s.k_star);
+  std::printf("scene %s: %s precision, dt = %.6g s, k* = %s = %.6g Pa\n", scene.path.c_str(),
+              std::string(precision_names[static_cast<int>(scene.precision)]).c_str(), s.dt, s.k_star_formula.c_str(),
+              s.k_star);
   std::printf("%-14s %9s %9s %12s %12s %9s %9s %7s %7s\n", "stage", "steps", "nu", "P/k*", "sigma_dev/k*", "F_v",
               "F_dev", "C", "C*");
   for (const auto& st : s.stages) {

@@ -1,5 +1,5 @@
 // The time step of a run and its stability check, from the contact law
-// (docs/scenes.md, "[time_step]"; docs/model.md, "Time step").  One rule for
+// (docs/scenes.md, its [time_step] table; docs/model.md, "Time integration").  One rule for
 // the scene checks, the run and `veridem collide`:
 //   dt = seconds, or t_c / tc_divisor, with t_c the contact time
 //   (contact/pair_timescales.hpp) of a pair of the lightest spheres

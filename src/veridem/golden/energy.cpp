@@ -47,8 +47,8 @@ std::vector<Spec> specs() {
 }
 
 // The shared start: compressed to 0.75 and relaxed a little, then given
-// velocity components uniform in [-0.01, 0.01] m/s (multiples of 2^-53 m/s,
-// exact in every precision).
+// velocity components uniform in [-0.01, 0.01] m/s (doubles, so exact in
+// every wider precision).
 const System<double>& start_state() {
   static const System<double> s = [] {
     System<double> p = prepared_state(

@@ -5,7 +5,7 @@
 // far, so every run-file reader opens it, plus the group /checkpoint: the
 // stage in progress (its index, the step it was saved after, its planned
 // steps, its record so far) and the simulation's Motion
-// (integrate/velocity_verlet.hpp): state, box strain rate, forces of the
+// (integrate/motion.hpp): state, box strain rate, forces of the
 // last evaluation, origin of the box strain.  It is written atomically
 // (io/h5_file.hpp: temporary file, fsync, rename), so a run killed at any
 // moment leaves the previous checkpoint or the new one, never a torn file.

@@ -1,7 +1,7 @@
 // The models that tests, benchmarks and the golden generator use by name,
 // compiled once per precision in app/run_<precision>.cpp (with the rest of
 // the library) instead of once in every file that uses them
-// (docs/building.md, "Build time").  A file that includes this header gets
+// (docs/building.md, "Why the build is slow, and what keeps it in check").  A file that includes this header gets
 // explicit instantiation declarations: it calls these functions and classes,
 // but the compiler neither instantiates nor optimises their bodies there.
 // A file that uses another model, or does not include this header, compiles

@@ -28,7 +28,8 @@ struct StageSummary {
 
 struct RunSummary {
   double dt;       // [s]
-  double k_star;   // k / (2 <r>) [Pa], the paper's stress unit
+  double k_star;   // the law's stress unit [Pa]: k / (2 <r>), the paper's, for the linear spring
+  std::string k_star_formula;  // how the law defines it, e.g. "k/(2<r>)"
   std::vector<StageSummary> stages;
 };
 

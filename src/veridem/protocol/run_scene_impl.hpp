@@ -53,7 +53,8 @@ template <class T> RunSummary run_scene_in(const Scene& scene, const RunOptions&
     write_run(options.output_file, scene, records, dt, k_star);
     std::filesystem::remove(checkpoint_path(options.output_file));  // the output holds all of it now
   }
-  RunSummary summary{double(dt), double(k_star), {}};
+  const char* formula = with_model(scene.model_index, []<class M>() { return M::contact_law::spring::stress_unit_formula; });
+  RunSummary summary{double(dt), double(k_star), formula, {}};
   auto doubles = [](const Moduli<T>& m) { return std::array<double, 4>{double(m.B), double(m.A1), double(m.A2), double(m.G)}; };
   for (const auto& r : records) {
     summary.stages.push_back({r.name, r.outcome, r.steps, to_double(r.series.back()), {}});

@@ -1,5 +1,5 @@
 // Hertzian elastic normal spring (two elastic spheres; Johnson, "Contact
-// Mechanics", 1985, sec. 4.2; docs/model.md, "Contact law"):
+// Mechanics", 1985, sec. 4.2; docs/model.md, "Hertzian spring"):
 //     f_n = (4/3) E* sqrt(R*) delta^(3/2)            [N]
 // E*: effective modulus [Pa] (E / (2 (1 - nu^2)) for two spheres of one
 // material), R* = r_i r_j / (r_i + r_j) the reduced radius [m], delta the
@@ -47,6 +47,7 @@ struct HertzSpring {
   }
   template <class T> static std::optional<T> constant_stiffness(const Params<T>&) { return std::nullopt; }
   template <class T> static T stress_unit(const Params<T>& p, const T&) { return p.effective_modulus; }
+  static constexpr const char* stress_unit_formula = "E*";  // as `veridem run` prints it
 };
 
 }  // namespace veridem

@@ -2,7 +2,7 @@
 // (docs/adding_an_effect.md; the declarations are explained in
 // contact/effect.hpp).
 //
-// Linear elastic normal spring (docs/model.md, "Contact law"):
+// Linear elastic normal spring (docs/model.md, "Contacts"):
 //     f_n = k delta                                   [N]
 // k: stiffness [kg/s^2 = N/m], delta: overlap [m] (pair_geometry.hpp).
 // f_n > 0 is repulsive.  Potential energy (1/2) k delta^2 [J].
@@ -36,6 +36,7 @@ struct LinearSpring {
   template <class T> static T stiffness(const PairGeometry<T>&, const Params<T>& p) { return p.k; }
   template <class T> static std::optional<T> constant_stiffness(const Params<T>& p) { return p.k; }
   template <class T> static T stress_unit(const Params<T>& p, const T& mean_radius) { return p.k / (2 * mean_radius); }
+  static constexpr const char* stress_unit_formula = "k/(2<r>)";  // as `veridem run` prints it
 };
 
 }  // namespace veridem
