@@ -757,7 +757,8 @@ def check(candidate, golden=DEFAULT_GOLDEN_DIR):
 
     Every golden quantity is compared, or skipped (not in the candidate; scheme neither "any" nor
     the candidate's); a golden case absent from the candidate is one skipped entry with quantity
-    None. Every candidate case or quantity no golden file has is unknown. Raises GoldenFormatError."""
+    None. A candidate quantity its case leaves out but other cases of its kind judge is skipped;
+    every other candidate case or quantity no golden file has is unknown. Raises GoldenFormatError."""
     if not isinstance(golden, Golden):
         golden = load(golden)
     if not isinstance(candidate, Candidate):
@@ -770,27 +771,32 @@ def check(candidate, golden=DEFAULT_GOLDEN_DIR):
             continue
         for name, expected in case.expected.items():
             if expected.scheme not in (ANY_SCHEME, candidate.scheme):
+                given = " (its value is not judged)" if name in provided else ""
                 report.skipped.append(
-                    Skip(case.id, name, f"scheme {expected.scheme}; the candidate's is {candidate.scheme}"))
+                    Skip(case.id, name, f"scheme {expected.scheme}; the candidate's is {candidate.scheme}{given}"))
             elif name not in provided:
                 report.skipped.append(Skip(case.id, name, "not in the candidate"))
             else:
                 report.rows.append(judge(case.id, expected, provided[name]))
-    report.unknown = _unknown(golden, candidate)
-    return report
-
-
-def _unknown(golden, candidate):
-    unknown = []
+    judged_by_kind = {}
+    for case in golden:
+        judged_by_kind.setdefault(case.kind, set()).update(case.expected)
     for case_id, quantities in candidate.values.items():
         if case_id not in golden:
-            unknown += [Skip(case_id, name, "no such case in the golden files") for name in quantities]
+            report.unknown += [Skip(case_id, name, "no such case in the golden files") for name in quantities]
             if not quantities:
-                unknown.append(Skip(case_id, None, "no such case in the golden files"))
+                report.unknown.append(Skip(case_id, None, "no such case in the golden files"))
             continue
-        unknown += [Skip(case_id, name, "no such quantity in the golden case")
-                    for name in quantities if name not in golden[case_id].expected]
-    return unknown
+        kind = golden[case_id].kind
+        for name in quantities:
+            if name in golden[case_id].expected:
+                continue
+            if name in judged_by_kind[kind]:
+                # A quantity its kind judges but this case leaves out (a collision's e where its bound exceeds 0.5).
+                report.skipped.append(Skip(case_id, name, f"not judged in this case (other {kind} cases judge it)"))
+            else:
+                report.unknown.append(Skip(case_id, name, f"no such quantity in the {kind} cases"))
+    return report
 
 
 # ---------------------------------------------------------------- printing

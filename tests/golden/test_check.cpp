@@ -170,7 +170,7 @@ TEST_F(Check, OtherSchemesAreSkipped) {
   EXPECT_EQ(other.rows[0].quantity, "e");
   ASSERT_EQ(other.skipped.size(), 1u);
   EXPECT_EQ(*other.skipped[0].quantity, "position");
-  EXPECT_EQ(other.skipped[0].reason, "scheme velocity-verlet-halfstep; the candidate's is leapfrog");
+  EXPECT_EQ(other.skipped[0].reason, "scheme velocity-verlet-halfstep; the candidate's is leapfrog (its value is not judged)");
   EXPECT_EQ(other.exit_status(), 0);
   const vg::Report same = run({c}, values, "velocity-verlet-halfstep");
   EXPECT_EQ(same.rows.size(), 2u);
@@ -187,6 +187,24 @@ TEST_F(Check, UnknownCasesAndQuantitiesFail) {
   EXPECT_EQ(r.unknown[1].reason, "no such case in the golden files");
   EXPECT_EQ(r.passed(), 1u);
   EXPECT_EQ(r.failed(), 2u);
+  EXPECT_EQ(r.exit_status(), 1);
+}
+
+// A collision case leaves e out where its tolerance bound exceeds 0.5
+// (docs/golden-format.md): a code that writes e for every collision is not
+// failed for it, while a name no case of the kind judges still fails.
+TEST_F(Check, AQuantityOtherCasesOfItsKindJudgeIsSkippedNotUnknown) {
+  const vg::Report r = run({{"a", {scalar("e", 0.8, 0, 1e-3), scalar("t_c", 1e-4, 1e-9, 0)}}, {"b", {scalar("t_c", 2e-4, 1e-9, 0)}}},
+                           {{"a", {{"e", {{0.8}, {}}}, {"t_c", {{1e-4}, {}}}}},
+                            {"b", {{"e", {{0.7}, {}}}, {"t_c", {{2e-4}, {}}}, {"stress", {{1}, {}}}}}});
+  ASSERT_EQ(r.rows.size(), 3u);
+  ASSERT_EQ(r.skipped.size(), 1u);
+  EXPECT_EQ(r.skipped[0].case_id, "b");
+  EXPECT_EQ(*r.skipped[0].quantity, "e");
+  EXPECT_EQ(r.skipped[0].reason, "not judged in this case (other collision cases judge it)");
+  ASSERT_EQ(r.unknown.size(), 1u);
+  EXPECT_EQ(*r.unknown[0].quantity, "stress");
+  EXPECT_EQ(r.unknown[0].reason, "no such quantity in the collision cases");
   EXPECT_EQ(r.exit_status(), 1);
 }
 

@@ -99,7 +99,7 @@ class CheckCommand(unittest.TestCase):
         status, report = self.check_json()
         self.assertEqual(status, 0)
         self.assertEqual(report["skipped"], [{"case": "collision-head-on", "quantity": "position",
-                                              "reason": "scheme velocity-verlet-halfstep; the candidate's is leapfrog"}])
+                                              "reason": "scheme velocity-verlet-halfstep; the candidate's is leapfrog (its value is not judged)"}])
         self.assertEqual(report["skipped_count"], 1)
         _, out, _ = self.check()
         self.assertEqual(out.splitlines()[-1], "6 passed, 0 failed, 1 skipped")
@@ -132,6 +132,13 @@ class CheckCommand(unittest.TestCase):
                                 capture_output=True, text=True, timeout=60)
         self.assertEqual(result.returncode, 2)
         self.assertIn("nowhere: no such directory", result.stderr)
+
+    def test_a_directory_given_as_the_candidate_is_named_as_one(self):
+        (self.dir / "results").mkdir()
+        result = subprocess.run([VERIDEM, "check", str(self.dir / "results"), "--golden", str(self.dir / "golden")],
+                                capture_output=True, text=True, timeout=60)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("results: a directory, not a file", result.stderr)
 
     def test_a_failed_write_of_the_report_exits_2(self):
         """A full disk must not leave a cut-off report behind a success status."""

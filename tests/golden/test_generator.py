@@ -70,6 +70,17 @@ class Generator(unittest.TestCase):
         self.assertIn(f"FAIL {CASE}: e: 1 of 1 values changed", r.stdout)
         self.assertIn("v1/collisions.h5: sha256 differs from MANIFEST", r.stdout)
 
+    def test_verify_without_a_manifest_or_its_folder_is_a_usage_error(self):
+        """A missing MANIFEST was read as empty, so every file was 'not in MANIFEST' (exit 1) and MANIFEST unnamed."""
+        os.remove(os.path.join(self.golden, "MANIFEST"))
+        r = self.veridem("verify", "--only", CASE)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn(os.path.join(self.golden, "MANIFEST") + ": no such file (--dir names the folder", r.stderr)
+        r = subprocess.run([VERIDEM, "golden", "verify", "--only", CASE, "--dir", os.path.join(self.dir, "nowhere")],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("nowhere: no such directory", r.stderr)
+
     def test_unknown_case_is_a_usage_error(self):
         r = self.veridem("verify", "--only", "no-such-case")
         self.assertEqual(r.returncode, 2)

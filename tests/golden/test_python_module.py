@@ -296,7 +296,7 @@ class Judging(GoldenFixture):
     def test_another_scheme_skips_its_quantities(self):
         report = self.check(self.all_values(), scheme="leapfrog")
         self.assertEqual([(s.case, s.quantity) for s in report.skipped], [("collision-a", "position")])
-        self.assertEqual(report.skipped[0].reason, f"scheme {VV}; the candidate's is leapfrog")
+        self.assertEqual(report.skipped[0].reason, f"scheme {VV}; the candidate's is leapfrog (its value is not judged)")
         self.assertEqual((report.passed, report.failed), (6, 0))
         self.assertEqual(report.exit_status, 0)
 
@@ -309,6 +309,18 @@ class Judging(GoldenFixture):
                          [("collision-a", "e_typo"), ("collision-z", "e")])
         self.assertEqual(report.unknown[1].reason, "no such case in the golden files")
         self.assertEqual((report.passed, report.failed), (7, 2))
+        self.assertEqual(report.exit_status, 1)
+
+    def test_a_quantity_other_cases_of_its_kind_judge_is_skipped_not_unknown(self):
+        """A collision case leaves e out where its bound exceeds 0.5 (docs/golden-format.md): writing it is no failure."""
+        values = self.all_values()
+        values["collision-b"]["t_c"] = 1.0  # collision-a judges t_c
+        values["collision-b"]["stress"] = np.eye(3)  # no collision case does
+        report = self.check(values)
+        self.assertEqual([(s.case, s.quantity, s.reason) for s in report.skipped],
+                         [("collision-b", "t_c", "not judged in this case (other collision cases judge it)")])
+        self.assertEqual([(u.case, u.quantity, u.reason) for u in report.unknown],
+                         [("collision-b", "stress", "no such quantity in the collision cases")])
         self.assertEqual(report.exit_status, 1)
 
     def test_partial_candidate_lists_what_it_skipped(self):
@@ -547,7 +559,7 @@ class CommandLine(GoldenFixture):
                          [False, None, None, None, None])
         self.assertIn("shape", shape["message"])
         self.assertEqual(out["skipped"], [
-            {"case": "collision-a", "quantity": "position", "reason": f"scheme {VV}; the candidate's is leapfrog"},
+            {"case": "collision-a", "quantity": "position", "reason": f"scheme {VV}; the candidate's is leapfrog (its value is not judged)"},
             {"case": "packing-1", "quantity": None, "reason": "not in the candidate"}])
         self.assertEqual(out["unknown"],
                          [{"case": "collision-z", "quantity": "e", "reason": "no such case in the golden files"}])

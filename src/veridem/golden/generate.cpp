@@ -97,6 +97,10 @@ int verify(const GoldenOptions& o) {
     std::printf("FAIL %s: %s\n", what.c_str(), why.c_str());
     ++failed;
   };
+  // generate starts a MANIFEST where there is none; verify needs one.
+  const std::string where = " (--dir names the folder that holds MANIFEST and v1/)";
+  if (!std::filesystem::is_directory(o.folder)) throw std::invalid_argument(o.folder + ": no such directory" + where);
+  if (!std::filesystem::is_regular_file(manifest_of(o))) throw std::invalid_argument(manifest_of(o) + ": no such file" + where);
   const Manifest manifest = read_manifest(manifest_of(o));
   for (const auto& [path, entry] : manifest) {
     const std::string file = o.folder + "/" + path;

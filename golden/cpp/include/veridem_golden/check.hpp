@@ -3,7 +3,10 @@
 //     |c − g| ≤ tolerance_abs + tolerance_rel · |g|;
 // NaN never passes; rows-unordered values are compared after sorting both
 // arrays' rows.  check() applies it to every quantity a candidate shares
-// with the golden files and lists what it skipped and what it did not know.
+// with the golden files and lists what it skipped and what it did not know:
+// a quantity that cases of its kind judge but its own case leaves out (a
+// collision's e where its tolerance bound exceeds 0.5) is skipped, a name no
+// case of the kind judges is unknown (a typo must not pass silently).
 #pragma once
 
 #include "veridem_golden/candidate.hpp"
@@ -14,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -130,10 +134,13 @@ inline Row compare(const std::string& case_id, const Expected& golden, Array can
 inline Report check(const std::vector<GoldenFile>& golden, const Candidate& candidate, const std::string& golden_name) {
   Report report{golden_name, candidate.path, candidate.code, candidate.scheme, {}, {}, {}};
   std::map<std::string, std::pair<const Case*, const std::string*>> known;  // id → case, file
+  std::map<std::string, std::set<std::string>> judged_by_kind;             // kind → quantities some case judges
   for (const auto& file : golden)
-    for (const auto& c : file.cases)
+    for (const auto& c : file.cases) {
       if (const auto [at, inserted] = known.emplace(c.id, std::pair{&c, &file.path}); !inserted)
         throw std::runtime_error(file.path + ": /cases/" + c.id + ": case id also in " + *at->second.second);
+      for (const auto& e : c.expected) judged_by_kind[c.kind].insert(e.quantity);
+    }
   for (const auto& file : golden)
     for (const auto& c : file.cases) {
       const auto given = candidate.cases.find(c.id);
@@ -144,7 +151,8 @@ inline Report check(const std::vector<GoldenFile>& golden, const Candidate& cand
       for (const auto& e : c.expected) {
         const auto value = given->second.find(e.quantity);
         if (e.scheme != "any" && e.scheme != candidate.scheme)
-          report.skipped.push_back({c.id, e.quantity, "scheme " + e.scheme + "; the candidate's is " + candidate.scheme});
+          report.skipped.push_back({c.id, e.quantity, "scheme " + e.scheme + "; the candidate's is " + candidate.scheme +
+                                                          (value == given->second.end() ? "" : " (its value is not judged)")});
         else if (value == given->second.end())
           report.skipped.push_back({c.id, e.quantity, "not in the candidate"});
         else
@@ -155,10 +163,15 @@ inline Report check(const std::vector<GoldenFile>& golden, const Candidate& cand
     const auto at = known.find(id);
     if (at == known.end() && quantities.empty()) report.unknown.push_back({id, std::nullopt, "no such case in the golden files"});
     for (const auto& [quantity, value] : quantities) {
-      if (at == known.end())
+      const Case* golden_case = at == known.end() ? nullptr : at->second.first;
+      if (!golden_case)
         report.unknown.push_back({id, quantity, "no such case in the golden files"});
-      else if (!at->second.first->find(quantity))
-        report.unknown.push_back({id, quantity, "no such quantity in the golden case"});
+      else if (golden_case->find(quantity))
+        continue;
+      else if (judged_by_kind[golden_case->kind].count(quantity))
+        report.skipped.push_back({id, quantity, "not judged in this case (other " + golden_case->kind + " cases judge it)"});
+      else
+        report.unknown.push_back({id, quantity, "no such quantity in the " + golden_case->kind + " cases"});
     }
   }
   return report;

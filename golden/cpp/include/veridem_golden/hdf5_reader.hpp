@@ -132,7 +132,8 @@ class File {
   // Throws when the file is missing, not HDF5, truncated or damaged.
   explicit File(std::string path) : path_(std::move(path)) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path_, ec)) throw error("no such file");
+    if (!std::filesystem::is_regular_file(path_, ec))
+      throw error(std::filesystem::is_directory(path_, ec) ? "a directory, not a file" : "no such file");
     const SilentErrors silent;
     const htri_t is_hdf5 = H5Fis_hdf5(path_.c_str());
     if (is_hdf5 == 0) throw error("not an HDF5 file");
