@@ -81,6 +81,16 @@ class Generator(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
         self.assertIn("nowhere: no such directory", r.stderr)
 
+    def test_verify_reports_a_damaged_file_and_goes_on(self):
+        """A truncated golden file is a failed verification named by its path, and the summary still prints."""
+        with open(self.file, "r+b") as f:
+            f.truncate(4096)
+        r = self.veridem("verify", "--family", "collisions")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn(f"FAIL {self.file}: ", r.stdout)
+        self.assertIn("v1/collisions.h5: sha256 differs from MANIFEST", r.stdout)
+        self.assertRegex(r.stdout.splitlines()[-1], r"^golden verify: \d+ passed, \d+ failed$")
+
     def test_unknown_case_is_a_usage_error(self):
         r = self.veridem("verify", "--only", "no-such-case")
         self.assertEqual(r.returncode, 2)

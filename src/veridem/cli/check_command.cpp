@@ -34,7 +34,7 @@ Command add_check_command(CLI::App& app) {
   check->add_option("--time-limit", args->time_limit, "Longest time to read the files [s]; beyond it the candidate is "
                                                       "reported as damaged (exit 2)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1u, 1000000u));  // whole seconds (alarm(2)); CLI::PositiveNumber printed DBL_MAX in full
   return [args]() {
     // The candidate comes from another code: read it contained (io/contained_read.hpp).
     return run_contained(args->candidate, args->time_limit, "--time-limit sets the limit", [&args]() {

@@ -95,7 +95,7 @@ Command add_run_command(CLI::App& app) {
   run->add_option("--read-time-limit", args->read_time_limit,
                   "Longest time to read the [start] file and the checkpoint [s]; beyond it the file is reported as damaged")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1u, 1000000u));  // whole seconds (alarm(2)), as check's --time-limit
   return [args]() {
     const std::optional<Scene> loaded = load_scene_or_report(args->scene_path);
     if (!loaded) return 2;

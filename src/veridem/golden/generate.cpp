@@ -91,6 +91,25 @@ int generate(const GoldenOptions& o) {
   return 0;
 }
 
+// One family file against the cases the generator makes now.
+template <class Fail>
+void verify_family_file(const std::string& path, const Family& family, const std::vector<Case>& made, Fail& fail,
+                        std::size_t& passed) {
+  const h5::InputFile file(path);
+  const std::vector<std::string> ids = family.ids();
+  for (const std::string& id : case_ids(file))
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) fail(path + " " + id, "the generator does not make this case");
+  for (const Case& c : made) {
+    if (!file.exists("/cases/" + c.id)) {
+      fail(c.id, "not in " + path);
+      continue;
+    }
+    const std::vector<std::string> d = differences(file, c);
+    for (const std::string& line : d) fail(c.id, line);
+    if (d.empty()) ++passed;
+  }
+}
+
 int verify(const GoldenOptions& o) {
   std::size_t passed = 0, failed = 0;
   auto fail = [&](const std::string& what, const std::string& why) {
@@ -115,19 +134,12 @@ int verify(const GoldenOptions& o) {
       fail(path, "missing (veridem golden generate writes it)");
       continue;
     }
-    const h5::InputFile file(path);
-    const std::vector<std::string> ids = p.family->ids();
-    for (const std::string& id : case_ids(file))
-      if (std::find(ids.begin(), ids.end(), id) == ids.end()) fail(path + " " + id, "the generator does not make this case");
-    for (const Case& c : p.family->make(p.selection)) {
-      validate(c);
-      if (!file.exists("/cases/" + c.id)) {
-        fail(c.id, "not in " + path);
-        continue;
-      }
-      const std::vector<std::string> d = differences(file, c);
-      for (const std::string& line : d) fail(c.id, line);
-      if (d.empty()) ++passed;
+    const std::vector<Case> made = p.family->make(p.selection);
+    for (const Case& c : made) validate(c);
+    try {
+      verify_family_file(path, *p.family, made, fail, passed);
+    } catch (const std::runtime_error& e) {  // a damaged or truncated file (io/h5_file.hpp): it fails, the rest goes on
+      fail(e.what(), "the file is damaged or truncated");  // what() names the file
     }
   }
   std::printf("golden verify: %zu passed, %zu failed\n", passed, failed);
