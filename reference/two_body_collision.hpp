@@ -50,10 +50,8 @@
 #include "reference/detail/modal_response.hpp"
 #include "reference/real.hpp"
 
-#include <algorithm>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 #include <vector>
 
 namespace veridem::reference {

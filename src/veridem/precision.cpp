@@ -1,6 +1,5 @@
 #include "veridem/precision.hpp"
 
-#include <cstdio>
 #include <sstream>
 
 namespace veridem {

@@ -99,7 +99,7 @@ template <class T> void check_rattlers(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
   testing::classify_contacts(s);
   const Simulation<M, T> sim(s, testing::paper_params<T>(), T(1) / 1000000000);
-  const NonRattlers<T> engine = remove_rattlers<M>(sim.system(), sim.cells(), sim.params());
+  const NonRattlers engine = remove_rattlers<M>(sim.system(), sim.cells(), sim.params());
   const Snapshot<T> snap = snapshot(sim);
   const auto pairs = all_contacts(s);
   const std::size_t n = s.particles.size();

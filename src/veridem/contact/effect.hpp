@@ -1,7 +1,9 @@
 // What every effect declares about itself (docs/adding_an_effect.md).  The
 // scene schema, its validation, the model registry and the parameter setting
-// are all generated from these declarations; nothing else lists an effect's
-// name or parameters.
+// are all generated from these declarations.  Outside the simulator, code
+// that writes another program's input or a scene's text names effects and
+// parameters by these names: the LAMMPS export (export/lammps_deck.cpp, one
+// LAMMPS command per effect) and the golden generator's scenes (golden/).
 //
 // Roles:
 //   spring  the repulsive elastic law of a contact; a model has exactly one.

@@ -152,9 +152,9 @@ LinearCase linear_case(const Spec& spec) {
 }
 
 ModelChoice linear_model(const Spec& spec) {
-  std::vector<std::string> effects{"linear_spring"};
-  if (spec.gamma != "0") effects.push_back("normal_dashpot");
-  if (spec.gamma_b != "0") effects.push_back("background_dissipation");
+  std::vector<std::string> effects{std::string(LinearSpring::name)};
+  if (spec.gamma != "0") effects.emplace_back(NormalDashpot::name);
+  if (spec.gamma_b != "0") effects.emplace_back(BackgroundDissipation::name);
   const ModelChoice choice = select_model(effects, spec.end);
   if (!choice.error.empty()) throw std::logic_error("golden collisions: " + choice.error);
   return choice;

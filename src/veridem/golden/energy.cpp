@@ -150,10 +150,7 @@ std::vector<Case> energy_cases(const Selection& selection) {
   std::vector<Case> cases;
   for (const energy_family::Spec& s : energy_family::specs()) {
     if (!selection.wants(s.id)) continue;
-    const std::vector<std::string> effects = s.damped ? std::vector<std::string>{"linear_spring", "normal_dashpot", "background_dissipation"}
-                                                      : std::vector<std::string>{"linear_spring"};
-    cases.push_back(with_model_among<SpringModel, PaperModel>(select_model(effects, "overlap").index,
-                                                              [&]<class M>() { return energy_family::make_case<M>(s); }));
+    cases.push_back(s.damped ? energy_family::make_case<PaperModel>(s) : energy_family::make_case<SpringModel>(s));
   }
   return cases;
 }

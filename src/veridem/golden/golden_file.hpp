@@ -5,7 +5,6 @@
 #include "veridem/golden/families.hpp"
 #include "veridem/io/h5_file.hpp"
 
-#include <optional>
 #include <string>
 #include <vector>
 

@@ -145,8 +145,7 @@ std::vector<Case> moduli_cases(const Selection& selection) {
   std::vector<Case> cases;
   for (const moduli_family::Spec& s : moduli_family::specs())
     if (selection.wants(s.id))
-      cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
-                                 [&]<class M>() { return moduli_family::make_case<M>(s); }));
+      cases.push_back(moduli_family::make_case<PaperModel>(s));
   return cases;
 }
 

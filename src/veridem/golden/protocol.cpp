@@ -236,11 +236,9 @@ std::vector<std::string> protocol_ids() { return {protocol_family::short_id, pro
 std::vector<Case> protocol_cases(const Selection& selection) {
   std::vector<Case> cases;
   if (selection.wants(protocol_family::short_id))
-    cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
-                               [&]<class M>() { return protocol_family::short_horizon_case<M>(); }));
+    cases.push_back(protocol_family::short_horizon_case<PaperModel>());
   if (selection.wants(protocol_family::statistics_id))
-    cases.push_back(with_model_among<PaperModel>(select_model({"linear_spring", "normal_dashpot", "background_dissipation"}, "overlap").index,
-                               [&]<class M>() { return protocol_family::statistics_case<M>(); }));
+    cases.push_back(protocol_family::statistics_case<PaperModel>());
   return cases;
 }
 

@@ -10,7 +10,6 @@
 #include "veridem/version.hpp"
 
 #include <array>
-#include <functional>
 
 namespace veridem {
 

@@ -10,8 +10,6 @@
 #include "veridem/contact/contact_law.hpp"
 #include "veridem/observables/contact_sums.hpp"
 
-#include <tuple>
-#include <type_traits>
 #include <utility>
 #include <vector>
 

@@ -84,16 +84,16 @@ std::vector<bool> rattler_flags(const System<T>& s, const CellList<T>& cells, co
   return rattler_flags(s.particles.size(), contact_pairs<Model>(s, cells, p));
 }
 
-template <class T> struct NonRattlers {
+struct NonRattlers {
   std::size_t particles = 0;
   std::size_t contacts = 0;
 };
 
 template <class Model, class T>
-NonRattlers<T> remove_rattlers(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p) {
+NonRattlers remove_rattlers(const System<T>& s, const CellList<T>& cells, const typename Model::template Params<T>& p) {
   const auto pairs = contact_pairs<Model>(s, cells, p);
   const std::vector<bool> rattler = rattler_flags(s.particles.size(), pairs);
-  NonRattlers<T> result;
+  NonRattlers result;
   for (auto [i, j] : pairs) result.contacts += (!rattler[i] && !rattler[j]);
   for (bool r : rattler) result.particles += !r;
   return result;

@@ -52,7 +52,7 @@ template <class T> T inertial_number(const System<T>& s, const T& pressure) {
 template <class Model, class T> Snapshot<T> snapshot(const Simulation<Model, T>& sim) {
   const System<T>& s = sim.system();
   const ContactSums<T> sums = contact_sums<Model>(s, sim.cells(), sim.params());
-  const NonRattlers<T> stable = remove_rattlers<Model>(s, sim.cells(), sim.params());
+  const NonRattlers stable = remove_rattlers<Model>(s, sim.cells(), sim.params());
   Snapshot<T> out;
   out.time = s.time;
   out.strain = s.box.strain;

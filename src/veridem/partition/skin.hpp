@@ -25,7 +25,6 @@
 
 #include "veridem/linalg.hpp"
 
-#include <algorithm>
 #include <limits>
 
 namespace veridem {

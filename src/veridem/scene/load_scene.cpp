@@ -12,7 +12,6 @@
 #include <cerrno>
 #include <cmath>
 #include <fstream>
-#include <functional>
 #include <limits>
 #include <optional>
 #include <sstream>
