@@ -616,8 +616,11 @@ def read_candidate(path):
             group = reader.group(cases, case_id)
             values[case_id] = {name: _read_candidate_value(reader, reader.dataset(group, name))
                                for name in reader.names(group)}
-        return Candidate(str(path), reader.string_attribute(root, "code"),
-                         reader.string_attribute(root, "scheme"), values)
+        code, scheme = reader.string_attribute(root, "code"), reader.string_attribute(root, "scheme")
+        for name, text in (("code", code), ("scheme", scheme)):  # printed in the report's first line
+            if any(ord(c) < 0x20 or ord(c) == 0x7F for c in text):
+                raise reader.error(root, f"attribute {name!r} holds control characters (it is printed as one line)")
+        return Candidate(str(path), code, scheme, values)
 
 
 def _read_candidate_value(reader, dataset):

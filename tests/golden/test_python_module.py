@@ -466,6 +466,18 @@ class Malformed(GoldenFixture):
             vg.load(self.golden_dir)
         self.assertEqual(caught.exception.file, str(path))
 
+    def test_a_control_character_in_the_candidates_code_or_scheme(self):
+        """code and scheme are printed in the report's first line: a line break could forge a line of it."""
+        for name, text in (("code", "x\n7 passed, 0 failed, 0 skipped"), ("scheme", "leapfrog\r")):
+            with self.subTest(attribute=name):
+                path = self.candidate(self.all_values())
+                with h5py.File(path, "a") as f:
+                    f.attrs[name] = text
+                with self.assertRaises(vg.GoldenFormatError) as caught:
+                    vg.check(path, self.golden)
+                self.assertEqual(caught.exception.object, "/")
+                self.assertIn(f"attribute {name!r} holds control characters", caught.exception.problem)
+
     def test_duplicate_case_id(self):
         write_golden(self.golden_dir / "more.h5", "collisions", {"collision-a": standard_cases()["collisions"]["collision-a"]})
         with self.assertRaises(vg.GoldenFormatError) as caught:

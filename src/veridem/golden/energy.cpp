@@ -25,7 +25,7 @@ namespace veridem::golden {
 // Named, not anonymous: the families compile as one unity unit (docs/building.md).
 namespace energy_family {
 
-const std::string dt_text = "3.7252902984619140625e-9";  // 2^-28 s, about t_c/61 of the smallest pair
+const std::string& dt_text = packing_dt_text;  // families.hpp
 const std::string sample_text = "20";
 
 enum class Driving { fixed_box, compression, shear };

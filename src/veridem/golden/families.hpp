@@ -26,6 +26,11 @@ struct Family {
 
 const std::vector<Family>& families();
 
+// The time step of the families that run packings of the paper's spheres
+// (energy, moduli, protocol): 2^-28 s, about t_c/61 of the smallest pair,
+// a binary fraction, so that every precision steps by exactly this dt.
+inline const std::string packing_dt_text = "3.7252902984619140625e-9";
+
 std::vector<std::string> collision_ids();
 std::vector<Case> collision_cases(const Selection& selection);
 // The collisions family's cases for event-accurate schemes (event_collisions.cpp).

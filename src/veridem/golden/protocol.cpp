@@ -37,7 +37,7 @@ namespace veridem::golden {
 namespace protocol_family {
 
 const std::string short_id = "protocol-shear-short-horizon", statistics_id = "protocol-shear-statistics";
-const std::string dt_text = "3.7252902984619140625e-9";  // 2^-28 s, about t_c/61 of the smallest pair
+const std::string& dt_text = packing_dt_text;  // families.hpp
 constexpr std::size_t replicas = 6;
 constexpr double z_score = 4;
 

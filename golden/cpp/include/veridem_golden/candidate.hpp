@@ -32,6 +32,10 @@ inline Candidate load_candidate(const std::string& path) {
   c.format_version = {version[0], version[1]};
   c.code = f.string_attribute("/", "code");
   c.scheme = f.string_attribute("/", "scheme");
+  // Both are printed in the report's first line: a line break could forge a line of it.
+  for (const auto& [name, text] : {std::pair{"code", &c.code}, std::pair{"scheme", &c.scheme}})
+    if (hdf5::detail::has_control_characters(*text))
+      throw f.error(std::string("/ attribute ") + name, "holds control characters (it is printed as one line)");
   for (const auto& id : f.children("/cases")) {
     const std::string group = "/cases/" + id;
     if (f.kind(group) != hdf5::File::Kind::group) throw f.error(group, "is not a group (a case holds one dataset per quantity)");
