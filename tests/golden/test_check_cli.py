@@ -6,6 +6,7 @@ reads slowly); and the same judgement as golden/python/veridem_golden.py.
     /usr/bin/python3 test_check_cli.py VERIDEM
 """
 import json
+import signal
 import subprocess
 import sys
 import tempfile
@@ -147,6 +148,16 @@ class CheckCommand(unittest.TestCase):
                                     stdout=full, stderr=subprocess.PIPE, text=True, timeout=60)
         self.assertEqual(result.returncode, 2)
         self.assertIn("writing to the standard output failed", result.stderr)
+
+    def test_an_unknown_outcome_is_no_success(self):
+        """Started with SIGCHLD ignored (it carries across exec), the reading child's status cannot be had:
+        a failing candidate must not come out as exit 0 (it did, waitpid's error unchecked)."""
+        self.set_value("collision-head-on", "e", 0.9)
+        result = subprocess.run([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "golden")],
+                                capture_output=True, text=True, timeout=60,
+                                preexec_fn=lambda: signal.signal(signal.SIGCHLD, signal.SIG_IGN))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("outcome is unknown", result.stderr)
 
     def add_unknown_quantities(self, count):
         """A report longer than a pipe holds (64 KiB): one unknown line per quantity."""

@@ -53,11 +53,17 @@ std::string read_until_closed(int fd) {
   }
 }
 
-// The relayed output, or an error naming the failure (a full disk, a closed file).
-int relay(const std::string& text, int status) {
-  if (std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0) return status;
+// `status`, once what went to standard output has reached it; 2, naming the
+// failure (a full disk, a closed file), if it did not.
+int flushed(int status) {
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return status;
   std::fprintf(stderr, "veridem: error: writing to the standard output failed: %s\n", std::strerror(errno));
   return 2;
+}
+
+// The body run in this process, when no pipe or child can be had.
+int run_here(const std::string& file, unsigned seconds, const std::string& hint, const std::function<int()>& body) {
+  return flushed(with_alarm(file, seconds, hint, body));
 }
 
 }  // namespace
@@ -65,12 +71,12 @@ int relay(const std::string& text, int status) {
 int run_contained(const std::string& file, unsigned time_limit_s, const std::string& limit_hint, const std::function<int()>& body) {
   std::fflush(nullptr);
   int out[2];
-  if (pipe(out) != 0) return with_alarm(file, time_limit_s, limit_hint, body);  // no pipe to be had: read here
+  if (pipe(out) != 0) return run_here(file, time_limit_s, limit_hint, body);
   const pid_t child = fork();
-  if (child < 0) {  // no child to be had: read here
+  if (child < 0) {
     close(out[0]);
     close(out[1]);
-    return with_alarm(file, time_limit_s, limit_hint, body);
+    return run_here(file, time_limit_s, limit_hint, body);
   }
   if (child == 0) {
     close(out[0]);
@@ -84,9 +90,17 @@ int run_contained(const std::string& file, unsigned time_limit_s, const std::str
   const std::string text = read_until_closed(out[0]);
   close(out[0]);
   int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  while (waitpid(child, &status, 0) < 0) {
+    if (errno == EINTR) continue;
+    // No status to be had (SIGCHLD ignored by whoever started us): not a success.
+    std::fprintf(stderr, "veridem: error: %s: the reading process's outcome is unknown: %s\n", file.c_str(),
+                 std::strerror(errno));
+    return 2;
   }
-  if (WIFEXITED(status)) return relay(text, WEXITSTATUS(status));
+  if (WIFEXITED(status)) {
+    std::fwrite(text.data(), 1, text.size(), stdout);  // a short write sets stdout's error indicator
+    return flushed(WEXITSTATUS(status));
+  }
   // What a crashed child wrote is dropped: no half-written report.
   std::fprintf(stderr, "veridem: error: %s: the HDF5 library crashed while reading it (signal %d): a damaged file\n",
                file.c_str(), WIFSIGNALED(status) ? WTERMSIG(status) : 0);

@@ -16,7 +16,7 @@
 
 namespace veridem {
 
-// Runs `body` in a child process (here, if no child can be made) under an
+// Runs `body` in a child process (here, if no pipe or child can be made) under an
 // alarm of `time_limit_s` seconds and returns its exit status: the body's own
 // return value, or 2 after a crash, when the time ran out (the message then
 // ends with `limit_hint`, e.g. which option sets the limit) or when its output
