@@ -178,11 +178,14 @@ class CheckCommand(unittest.TestCase):
         self.assertEqual(err, "")
 
     def test_a_slow_reader_does_not_count_against_the_time_limit(self):
-        """--time-limit bounds the reading of the files; a pager read for longer is no damaged file."""
+        """--time-limit bounds the reading of the files; a pager read for longer is no damaged file.
+        The limit, 10 s, leaves the reading (0.4 s uninstrumented on the project's machine, a few times that
+        under the sanitizers) ample room; the reader waits 12 s, so the code before, whose child blocked on the
+        full pipe, ran out of it."""
         self.add_unknown_quantities(3000)
         check = subprocess.Popen([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "golden"),
-                                  "--time-limit", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        time.sleep(2.5)
+                                  "--time-limit", "10"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(12)
         out, err = check.communicate(timeout=60)
         self.assertEqual((check.returncode, err), (1, ""))
         self.assertEqual(out.splitlines()[-1], "7 passed, 3000 failed, 0 skipped")
