@@ -265,10 +265,8 @@ std::vector<Case> collision_cases(const Selection& selection) {
   std::vector<Case> cases;
   for (const Spec& s : specs())
     if (selection.wants(id_of(s))) cases.push_back(with_linear_model(s, [&]<class M>() { return make_case<M>(s); }));
-  const ModelChoice hertz = select_model({std::string(HertzSpring::name)}, "overlap");
-  if (!hertz.error.empty()) throw std::logic_error("golden collisions: " + hertz.error);
   for (const HertzSpec& s : hertz_specs())
-    if (selection.wants(id_of(s))) cases.push_back(with_model_among<HertzModel>(hertz.index, [&]<class M>() { return make_hertz_case<M>(s); }));
+    if (selection.wants(id_of(s))) cases.push_back(make_hertz_case<HertzModel>(s));
   for (Case& c : event_collision_cases(selection)) cases.push_back(std::move(c));
   return cases;
 }
