@@ -260,7 +260,7 @@ class _Reader:
                 name = raw.decode("utf-8")
             except UnicodeDecodeError:
                 raise self.error(group, f"holds a name that is not UTF-8: {raw!r}") from None
-            if any(ord(c) < 0x20 or ord(c) == 0x7F for c in name):
+            if _has_control_characters(name):
                 raise self.error(group, f"holds a name with control characters: {name!r}")
             self._require_hard_link(group, raw)
             names.append(name)
@@ -367,6 +367,11 @@ class _Reader:
 
 def _join(parent, name):
     return parent.rstrip("/") + "/" + name
+
+
+def _has_control_characters(text):
+    """C0 controls and DEL: such a name or one-line text could break or forge the lines it is printed in."""
+    return any(ord(c) < 0x20 or ord(c) == 0x7F for c in text)
 
 
 def _as_text(value):
@@ -618,7 +623,7 @@ def read_candidate(path):
                                for name in reader.names(group)}
         code, scheme = reader.string_attribute(root, "code"), reader.string_attribute(root, "scheme")
         for name, text in (("code", code), ("scheme", scheme)):  # printed in the report's first line
-            if any(ord(c) < 0x20 or ord(c) == 0x7F for c in text):
+            if _has_control_characters(text):
                 raise reader.error(root, f"attribute {name!r} holds control characters (it is printed as one line)")
         return Candidate(str(path), code, scheme, values)
 
