@@ -28,6 +28,11 @@ add_library(veridem_core STATIC
   veridem/app/run_long_double.cpp
   veridem/app/run_float128.cpp
   veridem/app/run_bin50.cpp
+  veridem/app/model_free_float.cpp
+  veridem/app/model_free_double.cpp
+  veridem/app/model_free_long_double.cpp
+  veridem/app/model_free_float128.cpp
+  veridem/app/model_free_bin50.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 add_dependencies(veridem_core veridem_version)
 target_include_directories(veridem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,7 +17,7 @@
 #include <unistd.h>
 
 // The normal build compiles the state and checkpoint readers in
-// app/run_double.cpp; this target does not link the library, so here, in this unit.
+// app/model_free_double.cpp; this target does not link the library, so here, in this unit.
 namespace veridem {
 VERIDEM_READ_STATE(, double)
 template RunCheckpoint<double> read_checkpoint<double>(const std::string&, const Scene&);

@@ -1,5 +1,6 @@
-// The library in float (app/library_instances.hpp).  One translation unit per
-// precision keeps compile time and memory per unit small (docs/building.md).
+// The part of the library in float that depends on the contact law
+// (app/library_instances.hpp).  One translation unit per precision and part
+// keeps compile time and memory per unit small (docs/building.md).
 #include "veridem/app/library_instances.hpp"
 
 namespace veridem {

@@ -35,7 +35,7 @@ template <class T> System<T> read_golden_state(const std::string& file, const st
   return read_golden_state<T>(open_golden_file(file), case_id);
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_READ_GOLDEN_STATE(how, T)                                                     \
   how template System<T> read_golden_state<T>(const h5::InputFile&, const std::string&); \
   how template System<T> read_golden_state<T>(const std::string&, const std::string&);

@@ -143,7 +143,7 @@ void write_run(const std::string& path, const Scene& scene, const std::vector<St
   file.commit();
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_WRITE_RUN(how, T) \
   how template void write_run<T>(const std::string&, const Scene&, const std::vector<StageRecord<T>>&, const T&, const T&, \
                                  const std::string&);

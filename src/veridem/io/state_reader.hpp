@@ -104,7 +104,7 @@ template <class T> System<T> read_state(const std::string& file, const std::stri
   return read_state<T>(open_run_file(file), stage);
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_READ_STATE(how, T)                                                    \
   how template System<T> read_state_at<T>(const h5::InputFile&, const std::string&); \
   how template System<T> read_state<T>(const h5::InputFile&, const std::string&);    \

@@ -54,7 +54,7 @@ template <class T> System<T> hcp_lattice(int cells, const T& radius, const T& ov
   return s;
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_HCP_LATTICE(how, T) how template System<T> hcp_lattice<T>(int, const T&, const T&, const T&);
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_HCP_LATTICE, extern)
 

@@ -105,7 +105,7 @@ template <class T> System<T> prestrained_lattice(System<T> s, const Vec3<T>& str
   return s;
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_CUBIC_LATTICE(how, T) \
   how template System<T> cubic_lattice<T>(LatticeKind, int, const T&, const T&, const T&);
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_CUBIC_LATTICE, extern)

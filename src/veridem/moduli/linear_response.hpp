@@ -120,7 +120,7 @@ template <class T> LinearResponse<T> network_response(const ContactNetwork<T>& n
   return out;
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp, not in every file
+// Compiled once per precision, in app/model_free_<precision>.cpp, not in every file
 // that asks for a response (docs/building.md).
 #define VERIDEM_NETWORK_RESPONSE(how, T) how template LinearResponse<T> network_response(const ContactNetwork<T>&, bool);
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_NETWORK_RESPONSE, extern)

@@ -129,7 +129,7 @@ template <class T> void CellGrid<T>::make_stencils() {
   }
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_CELL_GRID(how, T) how template class CellGrid<T>;
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_CELL_GRID, extern)
 

@@ -216,7 +216,7 @@ template <class T> void CellList<T>::check_edges(const Vec3<T>& L, const T& r_ma
                                to_decimal(T(4 * r_max)) + " m: minimum images would be ambiguous; use more particles");
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_CELL_LIST(how, T) how template class CellList<T>;
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_CELL_LIST, extern)
 

@@ -106,7 +106,7 @@ template <class T> RunCheckpoint<T> read_checkpoint(const std::string& path, con
   return c;
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_CHECKPOINT(how, T)                                                                                   \
   how template RunCheckpoint<T> read_checkpoint<T>(const std::string&, const Scene&);                                \
   how template void write_checkpoint<T>(const std::string&, const Scene&, const std::vector<StageRecord<T>>&,         \

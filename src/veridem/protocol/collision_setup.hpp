@@ -33,7 +33,7 @@ template <class T> System<T> collision_system(const CollisionSetup<T>& c) {
   return s;
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_COLLISION_SYSTEM(how, T) how template System<T> collision_system<T>(const CollisionSetup<T>&);
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_COLLISION_SYSTEM, extern)
 

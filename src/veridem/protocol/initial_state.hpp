@@ -111,7 +111,7 @@ template <class T> void randomise_velocities(System<T>& s, RandomStream& random,
   for (auto& v : p.velocity) v -= momentum / mass;
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_RANDOMISE_POSITIONS(how, T) how template void randomise_positions<T>(System<T>&, RandomStream&);
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_RANDOMISE_POSITIONS, extern)
 

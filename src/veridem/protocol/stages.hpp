@@ -224,7 +224,7 @@ template <class T> StageRecord<T> StageRunner<T>::resume(const Stage& stage, Sta
   return record;
 }
 
-// Compiled once per precision, in app/run_<precision>.cpp (docs/building.md).
+// Compiled once per precision, in app/model_free_<precision>.cpp (docs/building.md).
 #define VERIDEM_STAGE_RUNNER(how, T) how template class StageRunner<T>;
 VERIDEM_FOR_EACH_PRECISION(VERIDEM_STAGE_RUNNER, extern)
 
