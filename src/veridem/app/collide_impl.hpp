@@ -6,6 +6,7 @@
 #include "veridem/app/collide.hpp"
 #include "veridem/app/decimal_option.hpp"
 #include "veridem/protocol/collision.hpp"
+#include "veridem/protocol/compiled_models.hpp"
 
 #include <optional>
 #include <stdexcept>
@@ -58,9 +59,13 @@ template <class T> CollideResult collide_in(const CollideInput& in) {
   const bool force_end = in.end == "force" && gamma > 0;  // without a dashpot the two ends coincide
   const ModelChoice choice = select_model(effects, force_end ? "force" : "overlap");
   // The contact lasts less than 200 undamped half periods (a generous bound).
-  const CollisionMeasurement<T> m = with_model(choice.index, [&]<class M>() {
-    return measure_collision<M>(c, make_params<M>(k, gamma, gamma_b), T(200 * half_period));
-  });
+  // The effects above select one of six linear models: only those are
+  // compiled (docs/building.md, point 3).
+  const CollisionMeasurement<T> m =
+      with_model_among<SpringModel, SpringBackgroundModel, SpringDashpotModel, SpringDashpotForceEndModel, PaperModel,
+                       PaperForceEndModel>(choice.index, [&]<class M>() {
+        return measure_collision<M>(c, make_params<M>(k, gamma, gamma_b), T(200 * half_period));
+      });
 
   const System<T> start = collision_system(c);
   const T centre_distance = start.particles.position[1].x() - start.particles.position[0].x();  // exact (Sterbenz)

@@ -53,7 +53,6 @@ ModelChoice linear_model(const Spec& spec);
 // at either contact end, with or without the background), so only those are
 // compiled here (docs/building.md); another throws std::logic_error.
 template <class F> decltype(auto) with_linear_model(const Spec& spec, F&& f) {
-  using PaperForceEndModel = Model<ContactLaw<EndAtZeroForce, LinearSpring, NormalDashpot>, BackgroundDissipation>;
   return with_model_among<SpringModel, SpringDashpotModel, SpringDashpotForceEndModel, PaperModel, PaperForceEndModel>(
       linear_model(spec).index, std::forward<F>(f));
 }

@@ -28,6 +28,9 @@ using SpringDashpotModel = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, Norm
 using SpringDashpotForceEndModel = Model<ContactLaw<EndAtZeroForce, LinearSpring, NormalDashpot>>;
 using PaperModel = Model<ContactLaw<EndAtZeroOverlap, LinearSpring, NormalDashpot>, BackgroundDissipation>;
 using HertzModel = Model<ContactLaw<EndAtZeroOverlap, HertzSpring>>;
+// Named for the two-sphere collisions (app/collide_impl.hpp, the golden
+// collisions), which use it with the above, but not compiled here.
+using PaperForceEndModel = Model<ContactLaw<EndAtZeroForce, LinearSpring, NormalDashpot>, BackgroundDissipation>;
 
 // `how` is `extern` (a declaration, in this header) or empty (the
 // definition, in app/run_<precision>.cpp).
