@@ -3,6 +3,7 @@
 Run by ctest as: /usr/bin/python3 test_cli.py VERIDEM_BINARY SCENES_DIR
 """
 import json
+import math
 import os
 import subprocess
 import sys
@@ -94,6 +95,23 @@ class Collide(unittest.TestCase):
         self.assertEqual(f"{out['t_c'] * 1e6:.4f}", "0.2279")
         self.assertEqual(f"{out['e_exact']:.6f}", "0.804447")  # docs/model.md, "Binary collision"
         self.assertEqual(f"{out['t_c_exact'] * 1e6:.6f}", "0.227871")
+
+    def test_every_effect_combination_collides(self):
+        """collide compiles the six linear models its options can name (docs/building.md, point 3): each runs.
+        Without dashpot and background nothing dissipates: e_exact = 1, and velocity Verlet's energy error
+        over the contact is O((omega0 dt)^2) = (pi/5000)^2 = 4e-7 at the default --dt-frac."""
+        for gamma in ("0", "1"):
+            for gamma_b in ("0", "0.1"):
+                for end in ("overlap", "force"):
+                    out = json.loads(veridem("collide", "--r1", "0.5e-3", "--r2", "0.5e-3", "--gamma", gamma,
+                                             "--gamma-b", gamma_b, "--end", end, "--json").stdout)
+                    label = f"gamma {gamma}, gamma_b {gamma_b}, {end}"
+                    if gamma == gamma_b == "0":
+                        self.assertEqual(out["e_exact"], 1.0, label)
+                        self.assertLessEqual(abs(out["e"] - 1), (math.pi / 5000) ** 2, label)
+                    else:
+                        self.assertLess(out["e_exact"], 1.0, label)
+                        self.assertLess(out["e"], 1.0, label)
 
     def test_force_end_of_the_paper_pair(self):
         out = json.loads(veridem("collide", "--r1", "0.5e-3", "--r2", "0.5e-3", "--end", "force", "--json").stdout)
@@ -344,6 +362,19 @@ class Moduli(unittest.TestCase):
         self.assertNotEqual(measured["3_compress"]["contacts"], measured["4_relax"]["contacts"])
         for key in ("B", "A1", "A2", "G", "contacts"):
             self.assertEqual(measured["default"][key], measured["4_relax"][key], key)
+
+
+class CommandLine(unittest.TestCase):
+    def test_a_usage_error_is_exit_2_and_help_is_exit_0(self):
+        """CLI11 gives its own statuses (105 for a value out of range, 109 for an unknown option); veridem's is 2."""
+        r = veridem("collide", "--r1", "0.5e-3", "--r2", "0.5e-3", "--no-such-option", check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("The following argument was not expected: --no-such-option", r.stderr)
+        r = veridem("frobnicate", check=False)
+        self.assertEqual(r.returncode, 2)
+        r = veridem("--help")
+        self.assertIn("Exit status: 0 success; 1 a failed run, check or export; 2 bad input or a usage error", r.stdout)
+        veridem("check", "--help")
 
 
 if __name__ == "__main__":

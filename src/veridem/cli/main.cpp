@@ -16,7 +16,14 @@ int main(int argc, char** argv) {
   const veridem::cli::Command golden = veridem::cli::add_golden_command(app, argc, argv);
   const veridem::cli::Command export_ = veridem::cli::add_export_command(app);
   const veridem::cli::Command reproduce = veridem::cli::add_reproduce_command(app);
-  CLI11_PARSE(app, argc, argv);
+  app.footer(
+      "Exit status: 0 success; 1 a failed run, check or export; 2 bad input or a usage error (the message names "
+      "it); 3 moduli whose relaxation did not reach equilibrium.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help and --version end here too, with status 0
+  }
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("collide")) return collide();
