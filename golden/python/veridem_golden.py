@@ -631,7 +631,7 @@ def read_candidate(path):
 def _read_candidate_value(reader, dataset):
     if dataset.dtype.kind not in "fiu":
         raise reader.error(dataset, f"is {dataset.dtype}, not a real number dataset")
-    return np.asarray(reader.read(dataset), dtype=np.float64)
+    return np.asarray(reader.read(dataset))  # its own type: judge() names a float narrower than float64
 
 
 # ---------------------------------------------------------------- judging
@@ -717,7 +717,9 @@ def judge(case_id, expected, candidate_value):
     failing element's ratio exceeds 1 even after rounding, so it is also the worst failing one.
     For rows-unordered its index is in the sorted arrays."""
     golden = expected.value
-    candidate = np.asarray(candidate_value, dtype=np.float64)
+    given = np.asarray(candidate_value)
+    narrow_type = f"{8 * given.dtype.itemsize}-bit float" if given.dtype.kind == "f" and given.dtype.itemsize < 8 else ""
+    candidate = given.astype(np.float64)
     if golden.shape == () and candidate.shape == (1,):
         candidate = candidate.reshape(())
     if candidate.shape != golden.shape:
@@ -737,6 +739,8 @@ def judge(case_id, expected, candidate_value):
     failing = np.count_nonzero(~(error <= allowed))
     index = np.unravel_index(np.argmax(_ratio(error, allowed)), golden.shape)
     message = f"{failing} of {golden.size} elements outside the tolerance" if failing else ""
+    if failing and narrow_type:  # its rounding alone may exceed a double-precision tolerance: say so
+        message += f" (the candidate stores it as a {narrow_type}; the format asks for float64)"
     return Row(case_id, expected.name, failing == 0, _index_list(index), float(candidate[index]),
                float(golden[index]), float(error[index]), float(allowed[index]), message)
 

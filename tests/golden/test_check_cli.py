@@ -94,6 +94,20 @@ class CheckCommand(unittest.TestCase):
         self.assertIn("(2, 3)", row["message"])
         self.assertIn("(3, 3)", row["message"])
 
+    def test_a_narrow_float_is_named_when_its_rounding_fails_it(self):
+        """The golden positions themselves, stored as float32: rounding k mm to float32 errs by up to
+        9e-10 m, beyond the tolerance of 1e-12 m for the 17 of 18 that float32 cannot hold, and the
+        message says why, in both checkers."""
+        with h5py.File(self.candidate, "r") as f:
+            position = f["cases/collision-head-on/position"][()]
+        self.set_value("collision-head-on", "position", position.astype(np.float32))
+        for command in (None, ["/usr/bin/python3", str(PYTHON_MODULE), "check"]):
+            status, report = self.check_json(command=command)
+            self.assertEqual(status, 1)
+            row = next(r for r in report["rows"] if r["quantity"] == "position")
+            self.assertEqual(row["message"], "17 of 18 elements outside the tolerance "
+                                             "(the candidate stores it as a 32-bit float; the format asks for float64)")
+
     def test_another_scheme_skips(self):
         with h5py.File(self.candidate, "r+") as f:
             f.attrs["scheme"] = "leapfrog"
@@ -133,6 +147,12 @@ class CheckCommand(unittest.TestCase):
                                 capture_output=True, text=True, timeout=60)
         self.assertEqual(result.returncode, 2)
         self.assertIn("nowhere: no such directory", result.stderr)
+
+    def test_a_time_limit_out_of_its_range_is_a_usage_error(self):
+        for limit in ("0", "1000001"):
+            status, out, err = self.check("--time-limit", limit)
+            self.assertEqual((status, out), (2, ""))
+            self.assertIn(f"--time-limit: Value {limit} not in range 1 to 1000000", err)
 
     def test_a_directory_given_as_the_candidate_is_named_as_one(self):
         (self.dir / "results").mkdir()
@@ -195,7 +215,13 @@ class CheckCommand(unittest.TestCase):
         """Both checkers of docs/golden-format.md give the same rows, skips, unknowns and status."""
         self.set_value("collision-head-on", "e", 0.8 * (1 + 2e-3))
         self.set_value("packing-three", "stress", np.full((3, 3), np.nan))
+        # A second collision case that does not judge e, which the first judges:
+        # the candidate's e there is skipped, not unknown.
+        with h5py.File(self.dir / "golden" / "collisions.h5", "r+") as f:
+            f.copy("cases/collision-head-on", "cases/collision-second")
+            del f["cases/collision-second/expected/e"]
         with h5py.File(self.candidate, "r+") as f:
+            f.copy("cases/collision-head-on", "cases/collision-second")
             f.attrs["scheme"] = "leapfrog"
             f["cases/typo/e"] = 1.0
         cpp_status, cpp = self.check_json()
@@ -209,6 +235,8 @@ class CheckCommand(unittest.TestCase):
         self.assertEqual(cpp["rows"], py["rows"])
         self.assertEqual(cpp["skipped"], py["skipped"])
         self.assertEqual(cpp["unknown"], py["unknown"])
+        self.assertIn({"case": "collision-second", "quantity": "e",
+                       "reason": "not judged in this case (other collision cases judge it)"}, cpp["skipped"])
         self.assertEqual([cpp[k] for k in ("passed", "failed", "skipped_count")], [py[k] for k in ("passed", "failed", "skipped_count")])
 
 

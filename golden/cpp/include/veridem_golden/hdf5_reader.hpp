@@ -390,6 +390,8 @@ class File {
     const H5T_class_t kind = H5Tget_class(type.get());
     if (!any_real || (kind != H5T_FLOAT && kind != H5T_INTEGER) || H5Tget_size(type.get()) > 8) check_float64(type.get(), dataset);
     Array out;
+    if (kind == H5T_FLOAT && H5Tget_size(type.get()) < 8)
+      out.narrow_type = std::to_string(8 * H5Tget_size(type.get())) + "-bit float";
     std::size_t n;
     std::tie(out.shape, n) = dataset_extent(d, dataset);
     out.values.resize(n);
