@@ -91,10 +91,24 @@ class Generator(unittest.TestCase):
         self.assertIn("v1/collisions.h5: sha256 differs from MANIFEST", r.stdout)
         self.assertRegex(r.stdout.splitlines()[-1], r"^golden verify: \d+ passed, \d+ failed$")
 
+    def test_verify_names_a_file_in_v1_that_the_manifest_does_not_list(self):
+        """`veridem check` reads every file of v1/, so one that verify did not check fails verify."""
+        shutil.copy(self.file, os.path.join(self.golden, "v1", "extra.h5"))
+        r = self.veridem("verify", "--family", "collisions")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("FAIL v1/extra.h5: in v1/ but not in MANIFEST", r.stdout)
+
     def test_unknown_case_is_a_usage_error(self):
         r = self.veridem("verify", "--only", "no-such-case")
         self.assertEqual(r.returncode, 2)
         self.assertIn("no golden case no-such-case", r.stderr)
+
+    def test_unknown_family_is_refused_before_anything_is_printed(self):
+        """Not after the FAIL lines of the checksums, as before."""
+        self.tamper()
+        r = self.veridem("verify", "--family", "no-such-family")
+        self.assertEqual((r.returncode, r.stdout), (2, ""))
+        self.assertIn("no golden family no-such-family", r.stderr)
 
 
 SERIES = ["stress", "pressure", "stress_dev", "fabric", "fabric_v", "fabric_dev", "coordination",

@@ -120,6 +120,7 @@ int verify(const GoldenOptions& o) {
   const std::string where = " (--dir names the folder that holds MANIFEST and v1/)";
   if (!std::filesystem::is_directory(o.folder)) throw std::invalid_argument(o.folder + ": no such directory" + where);
   if (!std::filesystem::is_regular_file(manifest_of(o))) throw std::invalid_argument(manifest_of(o) + ": no such file" + where);
+  const std::vector<Planned> planned = plan(o);  // an unknown --family is refused before anything is printed
   const Manifest manifest = read_manifest(manifest_of(o));
   for (const auto& [path, entry] : manifest) {
     const std::string file = o.folder + "/" + path;
@@ -127,7 +128,12 @@ int verify(const GoldenOptions& o) {
     else if (sha256_of_file(file) != entry.sha256) fail(path, "sha256 differs from MANIFEST");
     else ++passed;
   }
-  for (const Planned& p : plan(o)) {
+  // A file beside the listed ones would be read by `veridem check`, unverified.
+  if (std::filesystem::is_directory(o.folder + "/v1"))
+    for (const auto& entry : std::filesystem::directory_iterator(o.folder + "/v1"))
+      if (entry.path().extension() == ".h5" && !manifest.count("v1/" + entry.path().filename().string()))
+        fail("v1/" + entry.path().filename().string(), "in v1/ but not in MANIFEST");
+  for (const Planned& p : planned) {
     const std::string path = file_of(o, *p.family);
     if (!manifest.count("v1/" + p.family->name + ".h5")) fail(path, "not in MANIFEST");
     if (!std::filesystem::exists(path)) {
