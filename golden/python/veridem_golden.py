@@ -718,7 +718,7 @@ def judge(case_id, expected, candidate_value):
     For rows-unordered its index is in the sorted arrays."""
     golden = expected.value
     given = np.asarray(candidate_value)
-    narrow_type = f"{8 * given.dtype.itemsize}-bit float" if given.dtype.kind == "f" and given.dtype.itemsize < 8 else ""
+    narrow_type = f"float ({8 * given.dtype.itemsize}-bit)" if given.dtype.kind == "f" and given.dtype.itemsize < 8 else ""
     candidate = given.astype(np.float64)
     if golden.shape == () and candidate.shape == (1,):
         candidate = candidate.reshape(())
@@ -740,7 +740,7 @@ def judge(case_id, expected, candidate_value):
     index = np.unravel_index(np.argmax(_ratio(error, allowed)), golden.shape)
     message = f"{failing} of {golden.size} elements outside the tolerance" if failing else ""
     if failing and narrow_type:  # its rounding alone may exceed a double-precision tolerance: say so
-        message += f" (the candidate stores it as a {narrow_type}; the format asks for float64)"
+        message += f" (the candidate stores it as {narrow_type}; the format asks for float64)"
     return Row(case_id, expected.name, failing == 0, _index_list(index), float(candidate[index]),
                float(golden[index]), float(error[index]), float(allowed[index]), message)
 

@@ -106,7 +106,7 @@ class CheckCommand(unittest.TestCase):
             self.assertEqual(status, 1)
             row = next(r for r in report["rows"] if r["quantity"] == "position")
             self.assertEqual(row["message"], "17 of 18 elements outside the tolerance "
-                                             "(the candidate stores it as a 32-bit float; the format asks for float64)")
+                                             "(the candidate stores it as float (32-bit); the format asks for float64)")
 
     def test_another_scheme_skips(self):
         with h5py.File(self.candidate, "r+") as f:

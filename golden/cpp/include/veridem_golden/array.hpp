@@ -12,7 +12,7 @@ namespace veridem_golden {
 struct Array {
   std::vector<double> values;
   std::vector<std::size_t> shape;
-  std::string narrow_type;  // a candidate's float type when narrower than float64 ("32-bit float"), else ""
+  std::string narrow_type;  // a candidate's float type when narrower than float64 ("float (32-bit)"), else ""
 
   std::size_t size() const { return values.size(); }
   std::size_t rank() const { return shape.size(); }

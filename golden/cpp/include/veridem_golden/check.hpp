@@ -128,7 +128,7 @@ inline Row compare(const std::string& case_id, const Expected& golden, Array can
     row.message = std::to_string(failing) + " of " + std::to_string(g.size()) + " elements outside the tolerance";
   // Its rounding alone may exceed a double-precision tolerance: say so.
   if (failing && !candidate.narrow_type.empty())
-    row.message += " (the candidate stores it as a " + candidate.narrow_type + "; the format asks for float64)";
+    row.message += " (the candidate stores it as " + candidate.narrow_type + "; the format asks for float64)";
   return row;
 }
 

@@ -391,7 +391,7 @@ class File {
     if (!any_real || (kind != H5T_FLOAT && kind != H5T_INTEGER) || H5Tget_size(type.get()) > 8) check_float64(type.get(), dataset);
     Array out;
     if (kind == H5T_FLOAT && H5Tget_size(type.get()) < 8)
-      out.narrow_type = std::to_string(8 * H5Tget_size(type.get())) + "-bit float";
+      out.narrow_type = detail::type_description(type.get());
     std::size_t n;
     std::tie(out.shape, n) = dataset_extent(d, dataset);
     out.values.resize(n);
