@@ -13,7 +13,8 @@ add_executable(unit_tests
   test_shipped_scenes.cpp
   test_snapshot_fields.cpp
   test_stage_checks.cpp
-  test_initial_state.cpp)
+  test_initial_state.cpp
+  test_lammps_export.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(unit_tests PRIVATE VERIDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(unit_tests PRIVATE veridem_core veridem_reference rapidcheck_gtest rapidcheck GTest::gtest_main)

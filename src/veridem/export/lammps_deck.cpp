@@ -2,6 +2,10 @@
 // differences are in docs/lammps.md).
 #include "veridem/export/lammps_deck.hpp"
 
+#include "veridem/contact/effects/background_dissipation.hpp"
+#include "veridem/contact/effects/hertz_spring.hpp"
+#include "veridem/contact/effects/linear_spring.hpp"
+#include "veridem/contact/effects/normal_dashpot.hpp"
 #include "veridem/protocol/stage_schedule.hpp"
 #include "veridem/protocol/starting_point.hpp"
 #include "veridem/version.hpp"
@@ -41,8 +45,44 @@ struct LammpsStage {
   std::string dump() const { return name + ".dump"; }
 };
 
+// A parameter of Effect by its scene key; a key the effect does not declare
+// (its `parameters`, contact/effects/) does not compile.
+template <class Effect> struct ParameterOf {
+  std::string_view key;
+  consteval ParameterOf(const char* name) : key(name) {
+    if (std::none_of(Effect::parameters.begin(), Effect::parameters.end(),
+                     [&](const ParameterSpec& p) { return p.name == key; }))
+      throw "not a parameter of this effect";
+  }
+};
+
+template <class Effect> bool has(const Scene& scene) { return scene.effect(std::string(Effect::name)) != nullptr; }
+
+// The value, 0 when the scene does not name the effect.
+template <class Effect> double parameter(const Scene& scene, ParameterOf<Effect> p) {
+  const EffectSpec* e = scene.effect(std::string(Effect::name));
+  return e ? e->parameters.at(std::string(p.key)).template as<double>() : 0.0;
+}
+
+// The scene's exact decimal text, "0" when the scene does not name the effect.
+template <class Effect> std::string parameter_text(const Scene& scene, ParameterOf<Effect> p) {
+  const EffectSpec* e = scene.effect(std::string(Effect::name));
+  return e ? e->parameters.at(std::string(p.key)).decimal : "0";
+}
+
+// The effects the deck maps (input_deck); a scene naming any other effect is
+// refused rather than exported without it.
+template <class... Mapped> bool is_mapped(const std::string& name, TypeList<Mapped...>) {
+  return ((name == Mapped::name) || ...);
+}
+using MappedEffects = TypeList<LinearSpring, HertzSpring, NormalDashpot, BackgroundDissipation>;
+
 void refuse_unexportable(const Scene& scene) {
-  if (!scene.effect(std::string(LinearSpring::name)) && !scene.effect(std::string(HertzSpring::name)))
+  for (const EffectSpec& e : scene.effects)
+    if (!is_mapped(e.name, MappedEffects{}))
+      throw ExportRefused("the effect '" + e.name + "' has no LAMMPS equivalent in the export (export/lammps_deck.cpp, "
+                          "MappedEffects; docs/lammps.md)");
+  if (!has<LinearSpring>(scene) && !has<HertzSpring>(scene))
     throw ExportRefused("the export writes LAMMPS's linear or Hertzian spring (pair granular hooke or hertz), and this "
                         "scene has neither '" + std::string(LinearSpring::name) + "' nor '" + std::string(HertzSpring::name) + "'");
   for (std::size_t i = 0; i < scene.stages.size(); ++i) {
@@ -112,16 +152,6 @@ std::string masses_file(const Particles<double>& p) {
   return out.str();
 }
 
-double parameter(const Scene& scene, const char* effect, const char* name) {
-  const EffectSpec* e = scene.effect(effect);
-  return e ? e->parameters.at(name).as<double>() : 0.0;
-}
-
-std::string parameter_text(const Scene& scene, const char* effect, const char* name) {
-  const EffectSpec* e = scene.effect(effect);
-  return e ? e->parameters.at(name).decimal : "0";
-}
-
 std::string input_deck(const Scene& scene, const System<double>& s, double dt, const std::vector<LammpsStage>& stages) {
   const double r_max = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
   const double r_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
@@ -138,11 +168,11 @@ std::string input_deck(const Scene& scene, const System<double>& s, double dt, c
   // gamma not mass-scaled (damping velocity); no tangential force.  The
   // Hertzian spring is LAMMPS's hertz model, f_n = k_N sqrt(R*) delta^(3/2)
   // (docs/lammps.md), so k_N = (4/3) E*.
-  const bool hertz = scene.effect(std::string(HertzSpring::name)) != nullptr;
+  const bool hertz = has<HertzSpring>(scene);
   in << "pair_style granular\npair_coeff * * "
-     << (hertz ? "hertz " + exact(4 * parameter(scene, "hertz_spring", "effective_modulus") / 3)
-               : "hooke " + parameter_text(scene, "linear_spring", "k"))
-     << " " << parameter_text(scene, "normal_dashpot", "gamma") << " tangential linear_nohistory 0 0 damping velocity"
+     << (hertz ? "hertz " + exact(4 * parameter<HertzSpring>(scene, "effective_modulus") / 3)
+               : "hooke " + parameter_text<LinearSpring>(scene, "k"))
+     << " " << parameter_text<NormalDashpot>(scene, "gamma") << " tangential linear_nohistory 0 0 damping velocity"
      << (scene.contact_end == "force" ? " limit_damping   # contact_end = force: f_n = max(0, k delta + gamma d(delta)/dt)"
                                       : "   # contact_end = overlap: the force may turn tensile while delta > 0")
      << "\n";
@@ -153,8 +183,8 @@ std::string input_deck(const Scene& scene, const System<double>& s, double dt, c
      << "timestep " << exact(dt) << "\n\n";
   in << "fix contact_force all store/force   # the contact force alone, before fix viscous adds its drag\n"
      << "fix integrate all nve   # velocity Verlet; forces see the half-step velocity\n";
-  if (scene.effect("background_dissipation"))
-    in << "fix background all viscous " << parameter_text(scene, "background_dissipation", "gamma_b") << "\n";
+  if (has<BackgroundDissipation>(scene))
+    in << "fix background all viscous " << parameter_text<BackgroundDissipation>(scene, "gamma_b") << "\n";
   in << "compute ke all ke\ncompute virial all pressure NULL virial   # (1/V) sum l f, compression positive\n"
      << "compute contacts all contact/atom\n"
      << "thermo_style custom step c_ke c_virial[1] c_virial[2] c_virial[3] c_virial[4] c_virial[5] c_virial[6]\n"
@@ -192,10 +222,10 @@ std::string json_file(const Scene& scene, const System<double>& s, double dt, do
   j << "{\n  \"format\": \"veridem-lammps-export\",\n  \"scene\": " << quoted(scene.path) << ",\n"
     << "  \"generator\": " << quoted(version_string()) << ",\n"
     << "  \"particles\": " << s.particles.size() << ",\n  \"dt\": " << exact(dt) << ",\n"
-    << "  \"k\": " << exact(parameter(scene, "linear_spring", "k")) << ",\n"
-    << "  \"effective_modulus\": " << exact(parameter(scene, "hertz_spring", "effective_modulus")) << ",\n"
-    << "  \"gamma\": " << exact(parameter(scene, "normal_dashpot", "gamma")) << ",\n"
-    << "  \"gamma_b\": " << exact(parameter(scene, "background_dissipation", "gamma_b")) << ",\n"
+    << "  \"k\": " << exact(parameter<LinearSpring>(scene, "k")) << ",\n"
+    << "  \"effective_modulus\": " << exact(parameter<HertzSpring>(scene, "effective_modulus")) << ",\n"
+    << "  \"gamma\": " << exact(parameter<NormalDashpot>(scene, "gamma")) << ",\n"
+    << "  \"gamma_b\": " << exact(parameter<BackgroundDissipation>(scene, "gamma_b")) << ",\n"
     << "  \"contact_end\": \"" << scene.contact_end << "\",\n  \"k_star\": " << exact(k_star) << ",\n"
     << "  \"sample_every\": " << scene.output.sample_every << ",\n  \"log\": \"log.lammps\",\n"
     << "  \"thermo\": [\"step\", \"ke\", \"pxx\", \"pyy\", \"pzz\", \"pxy\", \"pxz\", \"pyz\"],\n"
