@@ -17,7 +17,7 @@ PairGeometry<T> law_geometry(const System<T>& s, std::size_t i, std::size_t j, c
   PairGeometry<T> g = pair_geometry(l, x.radius[i] + x.radius[j]);
   if constexpr (Law::reads_overlap_rate)
     g.overlap_rate = overlap_rate(g, l, x.velocity[i], x.velocity[j], s.box.strain_rate);
-  if constexpr (Law::reads_reduced_radius) g.reduced_radius = x.radius[i] * x.radius[j] / (x.radius[i] + x.radius[j]);
+  if constexpr (Law::reads_reduced_radius) g.reduced_radius = reduced_radius(x.radius[i], x.radius[j]);
   return g;
 }
 

@@ -20,6 +20,8 @@ template <class T> struct PairGeometry {
   T reduced_radius;  // R* = r_i r_j / (r_i + r_j) [m]; computed only for laws that read it
 };
 
+template <class T> T reduced_radius(const T& r_i, const T& r_j) { return r_i * r_j / (r_i + r_j); }
+
 template <class T>
 PairGeometry<T> pair_geometry(const Vec3<T>& l, const T& radius_sum) {
   using std::sqrt;

@@ -210,7 +210,7 @@ template <class M> Case make_hertz_case(const HertzSpec& spec) {
   //   V'^2/(24 m)) (= H at contact, V' = f, p = 0 at the peak) puts
   //   (omega_max dt)^2/36 above delta_max;
   // - the round-off floor of the linear cases.
-  const double r_star = double(p.radius[0]) * p.radius[1] / (p.radius[0] + p.radius[1]);
+  const double r_star = reduced_radius(p.radius[0], p.radius[1]);
   const double m_red = reduced_mass(double(p.mass[0]), double(p.mass[1]));
   const double delta_max = double(x.max_overlap), t_c = double(x.t_c);
   const double omega_dt = std::sqrt(2 * E * std::sqrt(r_star * delta_max) / m_red) * dt;

@@ -38,7 +38,7 @@ PairGeometry<T> moving_pair_geometry(const Vec3<T>& x_i, const Vec3<T>& x_j, con
   const Vec3<T> l = minimum_image(x_i, x_j, edges);
   PairGeometry<T> g = pair_geometry(l, T(r_i + r_j));
   if constexpr (Law::reads_overlap_rate) g.overlap_rate = overlap_rate(g, l, v_i, v_j, strain_rate);
-  if constexpr (Law::reads_reduced_radius) g.reduced_radius = r_i * r_j / (r_i + r_j);
+  if constexpr (Law::reads_reduced_radius) g.reduced_radius = reduced_radius(r_i, r_j);
   return g;
 }
 

@@ -43,16 +43,14 @@ CollisionMeasurement<T> measure_collision(const CollisionSetup<T>& c, const type
     const Vec3<T> l = minimum_image(s.particles.position[0], s.particles.position[1], s.box.edges());
     // head-on along x: n = (1, 0, 0), |l| = l_x
     PairGeometry<T> g{Vec3<T>(1, 0, 0), l.x(), c.r1 + c.r2 - l.x(),
-                      s.particles.velocity[0].x() - s.particles.velocity[1].x(), c.r1 * c.r2 / (c.r1 + c.r2)};
+                      s.particles.velocity[0].x() - s.particles.velocity[1].x(), reduced_radius(c.r1, c.r2)};
     return Sample{s.time, g.overlap, g.overlap_rate, Law::force_before_end(g, params.contact)};
   };
   auto crossing = [](const Sample& a, const Sample& b, T Sample::*of) {
     const T w = (a.*of) / ((a.*of) - (b.*of));  // fraction of the step at which `of` crosses 0
     return Sample{a.time + w * (b.time - a.time), 0, a.rate + w * (b.rate - a.rate), 0};
   };
-  using std::abs;
-  const T approach_time = c.gap / abs(c.v1 - c.v2);
-  const std::size_t max_steps = static_cast<std::size_t>((approach_time * 4 + bound) / c.dt) + 10;
+  const std::size_t max_steps = step_budget(c, bound);
   CollisionMeasurement<T> m{};
   Sample previous = sample();
   bool touching = false;

@@ -35,9 +35,7 @@ CollisionMeasurement<T> measure_collision_by_events(const CollisionSetup<T>& c,
     const T h = b.time - a.time;
     return HermiteSegment<T, T>{a.overlap, b.overlap, h * a.rate, h * b.rate};
   };
-  using std::abs;
-  const T approach_time = c.gap / abs(c.v1 - c.v2);
-  const std::size_t max_steps = static_cast<std::size_t>((approach_time * 4 + bound) / c.dt) + 10;
+  const std::size_t max_steps = step_budget(c, bound);
   CollisionMeasurement<T> m{};
   Sample previous = sample();
   bool touching = false;

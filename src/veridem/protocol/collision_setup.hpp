@@ -19,6 +19,14 @@ template <class T> struct CollisionMeasurement {
   std::size_t steps;
 };
 
+// Steps enough for the spheres to meet and for a contact lasting up to `bound`
+// [s], with room to spare: four times the approach time, plus 10 steps.
+template <class T> std::size_t step_budget(const CollisionSetup<T>& c, const T& bound) {
+  using std::abs;
+  const T approach_time = c.gap / abs(c.v1 - c.v2);
+  return static_cast<std::size_t>((approach_time * 4 + bound) / c.dt) + 10;
+}
+
 // Two spheres on the x axis, centred in the box.
 template <class T> System<T> collision_system(const CollisionSetup<T>& c) {
   System<T> s;
