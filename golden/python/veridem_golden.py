@@ -362,7 +362,27 @@ class _Reader:
             raise self.error(dataset, "keeps its data outside the file (virtual or external storage)")
         if elements and dataset.id.get_storage_size() == 0:
             raise self.error(dataset, "holds no data (its elements were never written)")
-        return dataset[()]
+        try:
+            return dataset[()]
+        except OSError:  # HDF5's message names only the plugin folder it searched: name the filter
+            missing = _undecodable_filter(dataset)
+            if not missing:
+                raise
+            raise self.error(dataset, f"cannot read: it is stored through {missing}, which this HDF5 library "
+                                      "cannot decode; write it uncompressed or with gzip (deflate)") from None
+
+
+def _undecodable_filter(dataset):
+    """The first of a dataset's filters this library cannot decode, as 'HDF5 filter 32000 ("lzf")';
+    "" when there is none."""
+    properties = dataset.id.get_create_plist()
+    for i in range(properties.get_nfilters()):
+        code, _flags, _values, raw_name = properties.get_filter(i)
+        if h5py.h5z.filter_avail(code):
+            continue
+        name = _as_text(raw_name)  # the file's text: shown only if printable
+        return f"HDF5 filter {code}" + (f' ("{name}")' if name and not _has_control_characters(name) else "")
+    return ""
 
 
 def _join(parent, name):

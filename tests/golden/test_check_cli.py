@@ -108,6 +108,32 @@ class CheckCommand(unittest.TestCase):
             self.assertEqual(row["message"], "17 of 18 elements outside the tolerance "
                                              "(the candidate stores it as float (32-bit); the format asks for float64)")
 
+    def test_a_filter_the_library_lacks_is_named(self):
+        """A dataset compressed with LZF, which h5py decodes and Debian's HDF5 library does not: the
+        C++ checker names the filter (HDF5's own message names only its plugin folder) and exits 2,
+        the Python checker judges it.  With the filter's id changed to one neither has, both refuse
+        it with the same words."""
+        with h5py.File(self.candidate, "r+") as f:
+            position = f["cases/collision-head-on/position"][()]
+            del f["cases/collision-head-on/position"]
+            f.create_dataset("cases/collision-head-on/position", data=position, compression="lzf")
+        python = ["/usr/bin/python3", str(PYTHON_MODULE), "check"]
+        lzf_says = ('cannot read: it is stored through HDF5 filter 32000 ("lzf"), which this HDF5 library cannot '
+                    'decode; write it uncompressed or with gzip (deflate)')
+        status, out, err = self.check()
+        self.assertEqual((status, out), (2, ""))
+        self.assertIn("/cases/collision-head-on/position: " + lzf_says, err)
+        self.assertEqual(self.check(command=python)[0], 0)
+        data = bytearray(self.candidate.read_bytes())
+        name = data.index(b"lzf\0")  # filter pipeline message: id (2 bytes), name length, flags, values, name
+        self.assertEqual(data[name - 8:name - 6], (32000).to_bytes(2, "little"))
+        data[name - 8:name - 6] = (32099).to_bytes(2, "little")
+        self.candidate.write_bytes(data)
+        for command in (None, python):
+            status, out, err = self.check(command=command)
+            self.assertEqual((status, out), (2, ""))
+            self.assertIn("/cases/collision-head-on/position: " + lzf_says.replace("32000", "32099"), err)
+
     def test_another_scheme_skips(self):
         with h5py.File(self.candidate, "r+") as f:
             f.attrs["scheme"] = "leapfrog"

@@ -298,8 +298,7 @@ class File {
     std::size_t n;
     std::tie(out.shape, n) = dataset_extent(d, dataset);
     out.values.resize(n);
-    if (!out.values.empty())
-      require(H5Dread(d.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()), dataset, "cannot read");
+    if (!out.values.empty()) read_all(d, dataset, H5T_NATIVE_INT64, out.values.data());
     return out;
   }
 
@@ -395,9 +394,40 @@ class File {
     std::size_t n;
     std::tie(out.shape, n) = dataset_extent(d, dataset);
     out.values.resize(n);
-    if (!out.values.empty())
-      require(H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()), dataset, "cannot read");
+    if (!out.values.empty()) read_all(d, dataset, H5T_NATIVE_DOUBLE, out.values.data());
     return out;
+  }
+
+  // Every element of a dataset, converted to `memory_type`.  When the read
+  // fails because the data went through a filter this HDF5 library lacks
+  // (h5py's LZF, say: a plugin), the message names the filter, since HDF5's
+  // own names only the plugin folder it searched.
+  void read_all(const Handle& d, const std::string& dataset, hid_t memory_type, void* buffer) const {
+    if (H5Dread(d.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer) >= 0) return;
+    const std::string hdf5_message = hdf5_says();  // before other calls replace HDF5's error stack
+    const std::string filter = undecodable_filter(d);
+    if (filter.empty()) throw error(dataset, "cannot read" + hdf5_message);
+    throw error(dataset, "cannot read: it is stored through " + filter +
+                             ", which this HDF5 library cannot decode; write it uncompressed or with gzip (deflate)");
+  }
+
+  // The first of a dataset's filters this library cannot decode, as
+  // `HDF5 filter 32000 ("lzf")`; "" when there is none or they cannot be read.
+  static std::string undecodable_filter(const Handle& d) {
+    const Handle properties(H5Dget_create_plist(d.get()), H5Pclose);
+    const int filters = properties.get() < 0 ? 0 : H5Pget_nfilters(properties.get());
+    for (int i = 0; i < filters; ++i) {
+      unsigned flags = 0, filter_config = 0;
+      std::size_t values = 0;
+      char name[64] = "";
+      const H5Z_filter_t id = H5Pget_filter2(properties.get(), static_cast<unsigned>(i), &flags, &values, nullptr,
+                                             sizeof name, name, &filter_config);
+      if (id < 0 || H5Zfilter_avail(id) > 0) continue;
+      const std::string label(name, strnlen(name, sizeof name));  // the file's text: shown only if printable
+      const bool printable = !label.empty() && is_valid_utf8(label) && !detail::has_control_characters(label);
+      return "HDF5 filter " + std::to_string(id) + (printable ? " (\"" + label + "\")" : "");
+    }
+    return "";
   }
 
   // The dimensions of a dataspace (empty for a scalar), after checking its rank.
