@@ -563,6 +563,8 @@ def _read_expected(reader, group):
     attributes = {name: _read_any_attribute(reader, group, name) for name in reader.attribute_names(group)}
     for name in EXPECTED_STRING_ATTRIBUTES:
         attributes[name] = reader.string_attribute(group, name)
+    if _has_control_characters(attributes["scheme"]):  # printed in a skip line of the report
+        raise reader.error(group, "attribute 'scheme' holds control characters (it is printed as one line)")
     for name in ("tolerance_abs", "tolerance_rel"):
         tolerance = reader.float_attribute(group, name)
         if not (math.isfinite(tolerance) and tolerance >= 0):

@@ -139,6 +139,8 @@ CASES = [
     ("golden: tolerance an array", GOLDEN, lambda p: set_attr(p, E, "tolerance_abs", np.zeros(3)),
      [E + " attribute tolerance_abs", "scalar"]),
     ("golden: no tolerance", GOLDEN, lambda p: set_attr(p, E, "tolerance_abs", None), [E + " attribute tolerance_abs", "missing"]),
+    ("golden: a line break in a quantity's scheme", GOLDEN,
+     lambda p: set_attr(p, E, "scheme", "leapfrog\n7 passed, 0 failed, 0 skipped"), [E + " attribute scheme", "control characters"]),
     ("golden: unknown comparison", GOLDEN, lambda p: set_attr(p, E, "comparison", "sorted"), [E + " attribute comparison"]),
     ("golden: rows-unordered scalar", GOLDEN, lambda p: set_attr(p, E, "comparison", "rows-unordered"), [E, "scalar"]),
     ("golden: case id not UTF-8", GOLDEN, lambda p: edit(p, lambda f: f["cases"].create_group(b"bad\xff\xfeid")),

@@ -373,6 +373,11 @@ class Malformed(GoldenFixture):
         self.assert_malformed(lambda f: f["cases/collision-a/expected/e"].attrs.__delitem__("tolerance_abs"),
                               "/cases/collision-a/expected/e", "tolerance_abs")
 
+    def test_a_control_character_in_a_golden_scheme(self):
+        """A golden quantity's scheme is printed in a skip line: a line break could forge a line of the report."""
+        self.assert_malformed(lambda f: f["cases/collision-a/expected/e"].attrs.__setitem__("scheme", "leapfrog\n7 passed"),
+                              "/cases/collision-a/expected/e", "attribute 'scheme' holds control characters")
+
     def test_tolerance_in_single_precision(self):
         self.assert_malformed(
             lambda f: f["cases/collision-a/expected/e"].attrs.__setitem__("tolerance_rel", np.float32(0.5)),
