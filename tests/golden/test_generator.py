@@ -70,6 +70,17 @@ class Generator(unittest.TestCase):
         self.assertIn(f"FAIL {CASE}: e: 1 of 1 values changed", r.stdout)
         self.assertIn("v1/collisions.h5: sha256 differs from MANIFEST", r.stdout)
 
+    def test_verify_names_a_changed_tolerance_with_both_values(self):
+        with h5py.File(self.file, "r+") as f:
+            expected = f[f"cases/{CASE}/expected/e"]
+            made_rel, made_abs = float(expected.attrs["tolerance_rel"]), float(expected.attrs["tolerance_abs"])
+            expected.attrs["tolerance_rel"] = 0.5
+            del expected.attrs["tolerance_abs"]
+        r = self.veridem("verify", "--only", CASE)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn(f"FAIL {CASE}: e: tolerance_rel {made_rel:.17e}, the file has {0.5:.17e}\n", r.stdout)
+        self.assertIn(f"FAIL {CASE}: e: tolerance_abs {made_abs:.17e}, the file has none\n", r.stdout)
+
     def test_verify_without_a_manifest_or_its_folder_is_a_usage_error(self):
         """A missing MANIFEST was read as empty, so every file was 'not in MANIFEST' (exit 1) and MANIFEST unnamed."""
         os.remove(os.path.join(self.golden, "MANIFEST"))

@@ -36,7 +36,12 @@ std::vector<Planned> plan(const GoldenOptions& o) {
   return planned;
 }
 
-std::string file_of(const GoldenOptions& o, const Family& f) { return o.folder + "/v1/" + f.name + ".h5"; }
+// The files are v1/<family>.h5 in the folder, and MANIFEST names each by that path.
+const std::string data_folder = "v1";
+std::string listed_name(const std::string& file_name) { return data_folder + "/" + file_name; }
+std::string listed_name(const Family& f) { return listed_name(f.name + ".h5"); }
+std::string data_folder_of(const GoldenOptions& o) { return o.folder + "/" + data_folder; }
+std::string file_of(const GoldenOptions& o, const Family& f) { return o.folder + "/" + listed_name(f); }
 std::string manifest_of(const GoldenOptions& o) { return o.folder + "/MANIFEST"; }
 
 }  // namespace
@@ -78,13 +83,13 @@ int generate(const GoldenOptions& o) {
     std::printf("golden generate: %zu existing values would change; nothing written (--force to change them)\n", refused);
     return 1;
   }
-  std::filesystem::create_directories(o.folder + "/v1");
+  std::filesystem::create_directories(data_folder_of(o));
   Manifest manifest = read_manifest(manifest_of(o));
   for (Build& b : builds) {
     const std::string path = file_of(o, *b.family);
     write_family_file(path, *b.family, b.cases, b.previous.get(), b.kept);
     b.previous.reset();
-    manifest["v1/" + b.family->name + ".h5"] = {sha256_of_file(path), o.command};
+    manifest[listed_name(*b.family)] = {sha256_of_file(path), o.command};
     std::printf("wrote %s: %zu cases built, %zu kept\n", path.c_str(), b.cases.size(), b.kept.size());
   }
   write_manifest(manifest_of(o), manifest);
@@ -129,13 +134,14 @@ int verify(const GoldenOptions& o) {
     else ++passed;
   }
   // A file beside the listed ones would be read by `veridem check`, unverified.
-  if (std::filesystem::is_directory(o.folder + "/v1"))
-    for (const auto& entry : std::filesystem::directory_iterator(o.folder + "/v1"))
-      if (entry.path().extension() == ".h5" && !manifest.count("v1/" + entry.path().filename().string()))
-        fail("v1/" + entry.path().filename().string(), "in v1/ but not in MANIFEST");
+  if (std::filesystem::is_directory(data_folder_of(o)))
+    for (const auto& entry : std::filesystem::directory_iterator(data_folder_of(o))) {
+      const std::string listed = listed_name(entry.path().filename().string());
+      if (entry.path().extension() == ".h5" && !manifest.count(listed)) fail(listed, "in v1/ but not in MANIFEST");
+    }
   for (const Planned& p : planned) {
     const std::string path = file_of(o, *p.family);
-    if (!manifest.count("v1/" + p.family->name + ".h5")) fail(path, "not in MANIFEST");
+    if (!manifest.count(listed_name(*p.family))) fail(path, "not in MANIFEST");
     if (!std::filesystem::exists(path)) {
       fail(path, "missing (veridem golden generate writes it)");
       continue;

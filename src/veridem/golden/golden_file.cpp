@@ -163,8 +163,11 @@ std::vector<std::string> differences(const h5::InputFile& file, const Case& c) {
     if (q.precision == "bin50") compare(q.name + " (exact)", q.value, g + "/value", true);
     for (const char* t : {"tolerance_abs", "tolerance_rel"}) {
       const double fresh = std::string(t) == "tolerance_abs" ? q.tolerance_abs : q.tolerance_rel;
-      if (file.exists(g) && (!file.has_attribute(g, t) || file.read_float64_attribute(g, t) != fresh))
-        found.push_back(q.name + ": " + t + " " + to_decimal(fresh) + " differs from the file's");
+      if (!file.exists(g)) continue;
+      const bool stored = file.has_attribute(g, t);
+      if (!stored || file.read_float64_attribute(g, t) != fresh)
+        found.push_back(q.name + ": " + t + " " + to_decimal(fresh) + ", the file has " +
+                        (stored ? to_decimal(file.read_float64_attribute(g, t)) : std::string("none")));
     }
   }
   const std::string state = at + "/input/particles/all/";
