@@ -6,6 +6,7 @@ reads slowly); and the same judgement as golden/python/veridem_golden.py.
     /usr/bin/python3 test_check_cli.py VERIDEM
 """
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -194,6 +195,19 @@ class CheckCommand(unittest.TestCase):
                                     stdout=full, stderr=subprocess.PIPE, text=True, timeout=60)
         self.assertEqual(result.returncode, 2)
         self.assertIn("writing to the standard output failed", result.stderr)
+
+    def test_closed_standard_streams_are_no_success(self):
+        """With standard input and output closed, the reading child's pipe took their numbers and the
+        report went into it: exit 0 and no report.  Now a closed output is a failed write, whatever else
+        is closed."""
+        for closed in ((1,), (0, 1), (0, 1, 2)):
+            with self.subTest(closed=closed):
+                result = subprocess.run([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "golden")],
+                                        stderr=subprocess.PIPE, text=True, timeout=60,
+                                        preexec_fn=lambda: [os.close(fd) for fd in closed])
+                self.assertEqual(result.returncode, 2)
+                if 2 not in closed:
+                    self.assertIn("writing to the standard output failed", result.stderr)
 
     def test_an_unknown_outcome_is_no_success(self):
         """Started with SIGCHLD ignored (it carries across exec), the reading child's status cannot be had:

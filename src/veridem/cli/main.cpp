@@ -2,10 +2,27 @@
 #include "veridem/cli/commands.hpp"
 #include "veridem/version.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <exception>
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace {
+
+// A standard stream closed when veridem starts gets /dev/null, read-only, in
+// its place.  A write to it still fails, as to a closed stream (a report that
+// cannot be written is exit 2), and no file or pipe opened later can take its
+// number and receive, or swallow, what was meant for the stream.
+void hold_closed_standard_streams() {
+  for (int fd = STDIN_FILENO; fd <= STDERR_FILENO; ++fd)
+    if (fcntl(fd, F_GETFD) == -1 && errno == EBADF) open("/dev/null", O_RDONLY);  // the lowest free number: fd
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  hold_closed_standard_streams();
   CLI::App app{"veridem: a reference discrete element code for frictionless spheres (docs/ explains the model)"};
   app.set_version_flag("--version", veridem::version_string());
   app.require_subcommand(1);
