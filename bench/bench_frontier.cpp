@@ -96,7 +96,7 @@ struct EnergyRun {
 template <class T> EnergyRun energy_run(const System<double>& start, Scheme scheme, int n) {
   const T m_min = sphere_volume(T(1) / 2000) * 2000;
   const T t_c = contact_duration(reduced_mass(m_min, m_min), T(100000000), T(0));
-  Simulation<SpringModel, T> sim(testing::cast_system<T>(start), make_params<SpringModel>(T(100000000), T(0), T(0)), t_c / n,
+  Simulation<SpringModel, T> sim(widen<T>(start), make_params<SpringModel>(T(100000000), T(0), T(0)), t_c / n,
                                  scheme);
   auto energy = [&] {
     const Snapshot<T> s = snapshot(sim);

@@ -14,7 +14,7 @@
 // runs it after the step benchmark.
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
-#include "veridem/golden/widen.hpp"
+#include "veridem/space/widen.hpp"
 #include "veridem/io/state_reader.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 
@@ -77,7 +77,7 @@ void probe(benchmark::State& state, const std::string& file) {
 // The Hessian route in T (CHOLMOD in double, refined from a double factor in
 // wider types: docs/model.md "The Hessian route"), from the state to the moduli.
 template <class T> void hessian(benchmark::State& state, const std::string& file) {
-  const System<T> s = golden::widen<T>(relaxed(file));
+  const System<T> s = widen<T>(relaxed(file));
   LinearResponse<T> r;
   for (auto _ : state) {
     Simulation<Paper, T> sim(s, paper_params<T>(), paper_dt(s));

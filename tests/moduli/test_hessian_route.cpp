@@ -30,7 +30,6 @@
 namespace test_hessian_route {
 
 using namespace veridem;
-using veridem::testing::cast_system;
 using Spring = SpringModel;
 
 // The paper's particles, 128 of them, jammed and relaxed; each made once per
@@ -90,7 +89,7 @@ template <class Run> double seconds(Run&& run) {
 // strain entries), so each side is off by <= (3 N_c + 20) u S,
 // S = sum_c (k l^2 + 6 f l)/V, u the unit round-off; twice that for the difference.
 template <class T> void check_affine_part() {
-  const System<T> s = cast_system<T>(packing());
+  const System<T> s = widen<T>(packing());
   const CellList<T> cells = cells_of(s);
   const auto p = veridem::testing::paper_params<T>();
   LinearResponse<T> r;
@@ -208,7 +207,7 @@ ProbeChange<T> change(const System<T>& s, const Vec3<T>& direction, const std::v
 TEST(HessianRouteSolve, NonAffineSolveIsTheLinearisedEquilibrium) {
   using T = bin50;
   using std::sqrt;
-  const System<T> s = rigid_part(cast_system<T>(packing()));
+  const System<T> s = rigid_part(widen<T>(packing()));
   const CellList<T> cells = cells_of(s);
   const auto p = spring_params<T>();
   const LinearResponse<T> r = linear_response<Spring>(s, cells, p);

@@ -23,7 +23,7 @@ template <class T> struct Problem {
 };
 
 template <class T> Problem<T> packing_problem() {
-  const System<T> s = testing::cast_system<T>(testing::fixture_packing());
+  const System<T> s = widen<T>(testing::fixture_packing());
   Simulation<PaperModel, T> sim(s, testing::paper_params<T>(), testing::paper_time_step<T>());
   const ContactNetwork<T> net = contact_network<PaperModel>(sim.system(), sim.cells(), sim.params());
   VectorOf<T> b = affine_force_change(net, probe_direction<T>(ProbeMode::volumetric)).tail(3 * (net.particles - 1));

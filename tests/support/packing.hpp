@@ -1,7 +1,7 @@
 // Small random jammed packings for the moduli tests, made by veridem's own
 // protocol (randomise -> compress -> relax) with the paper's particles and
-// contacts, in double.  cast_system<T> converts one exactly to a wider type,
-// so every precision probes the same packing.
+// contacts, in double.  widen<T> (space/widen.hpp) converts one exactly to a
+// wider type, so every precision probes the same packing.
 #pragma once
 
 #include "veridem/contact/model_parameters.hpp"
@@ -10,6 +10,7 @@
 #include "veridem/protocol/initial_state.hpp"
 #include "veridem/protocol/stages.hpp"
 #include "veridem/scene/scene.hpp"
+#include "veridem/space/widen.hpp"
 
 #include <random>
 #include <string>
@@ -56,23 +57,6 @@ inline System<double> jammed_packing(int particles, const std::string& volume_fr
   StageRunner<double> runner(sim, 1000, ProbeSettings<double>{1e-6, {1e-9, 1e-2}}, quiet);
   for (std::size_t i = 0; i < scene.stages.size(); ++i) runner.run(scene.stages[i], i + 1);
   return sim.system();
-}
-
-// Exact conversion from double (every double is a value of the wider types).
-template <class T> System<T> cast_system(const System<double>& s) {
-  System<T> out;
-  auto vec = [](const Vec3<double>& v) { return v.template cast<T>().eval(); };
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    out.particles.position.push_back(vec(s.particles.position[i]));
-    out.particles.velocity.push_back(vec(s.particles.velocity[i]));
-    out.particles.radius.push_back(T(s.particles.radius[i]));
-    out.particles.mass.push_back(T(s.particles.mass[i]));
-  }
-  out.box.reference_edges = vec(s.box.reference_edges);
-  out.box.strain = vec(s.box.strain);
-  out.box.strain_rate = vec(s.box.strain_rate);
-  out.time = T(s.time);
-  return out;
 }
 
 }  // namespace veridem::testing
