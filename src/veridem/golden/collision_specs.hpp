@@ -10,6 +10,7 @@
 #include "veridem/protocol/compiled_models.hpp"
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -30,6 +31,15 @@ inline const std::string k_text = "1e8", density_text = "2000", v0_text = "1";
 std::string millimetres(const std::string& r);
 std::string id_of(const Spec& s);
 std::vector<Spec> specs();
+
+// The round-off floor of a collision's relative quantities (e, t_c,
+// max_overlap), F = sqrt(N) eps x / delta_max (docs/verification.md, the
+// restitution row): N force evaluations through the contact each round the
+// overlap, computed from positions of size x = 2 (r1 + r2) (the middle of the
+// box, collision_specs.cpp), as a random walk, relative to the peak overlap.
+inline double round_off_floor(double force_evaluations, double radius_sum, double max_overlap) {
+  return std::sqrt(force_evaluations) * eps<double>() * 2 * radius_sum / max_overlap;
+}
 
 // The starting state (collision_specs.cpp says where the spheres start).
 System<double> initial_state(const Spec& s, double undamped_t_c, double dt);

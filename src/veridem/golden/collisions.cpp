@@ -73,8 +73,7 @@ template <class M> Case make_case(const Spec& spec) {
   // Verlet phase error, round-off floor.
   const double omega0_dt = std::sqrt(k / m_red) * dt;
   const double contact_steps = double(x.t_c) / dt;
-  const double floor = std::sqrt(contact_steps) * eps<double>() * 2 * double(start.particles.radius[0] + start.particles.radius[1]) /
-                       double(x.max_overlap);
+  const double floor = round_off_floor(contact_steps, start.particles.radius[0] + start.particles.radius[1], double(x.max_overlap));
   const double first_order = gamma * dt / m_red * (1 + 1 / double(x.e)) + gamma_b * dt / m_light;
   auto exact_quantity = [&](const char* name, const bin50& value, double rel, const char* units, const std::string& reason) {
     Expected q;
@@ -216,7 +215,7 @@ template <class M> Case make_hertz_case(const HertzSpec& spec) {
   const double omega_dt = std::sqrt(2 * E * std::sqrt(r_star * delta_max) / m_red) * dt;
   const double phase = 2 / omega_dt * std::asin(omega_dt / 2) - 1;
   const double s = double(u1 - u2) * dt / delta_max, s52 = std::pow(s, 2.5);
-  const double floor = std::sqrt(t_c / dt) * eps<double>() * 2 * (p.radius[0] + p.radius[1]) / delta_max;
+  const double floor = round_off_floor(t_c / dt, p.radius[0] + p.radius[1], delta_max);
   const double e_tol = phase + 5 * s52 / 4 + floor;
   const double t_c_tol = phase + 5 * s52 / 16 * dt / t_c + floor;
   const double peak_tol = omega_dt * omega_dt / 12 + omega_dt * omega_dt / 36 + floor;

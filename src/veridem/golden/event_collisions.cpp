@@ -182,7 +182,7 @@ Bounds event_bounds(const System<double>& start, const reference::CollisionSetup
   // |u'| at the end: 2 eta e u0 (the dashpot at delta = 0) or ~0 at f = 0, plus the background's L_free u0.
   const double u_rate_end = (force_end ? 0 : 2 * eta * e) + L_free;
   // Round-off: the floor of the velocity-Verlet cases, for 4 force evaluations a step.
-  const double floor = std::sqrt(4 * t_c / dt) * eps<double>() * 2 * (p.radius[0] + p.radius[1]) / double(x.max_overlap);
+  const double floor = round_off_floor(4 * t_c / dt, p.radius[0] + p.radius[1], double(x.max_overlap));
   Bounds b;
   b.e = (eps_total + u_rate_end * dt_end) / e + L_free * dt_start + floor;
   b.t_c = (dt_start + dt_end) / t_c + floor;
