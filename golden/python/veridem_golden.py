@@ -312,6 +312,14 @@ class _Reader:
             raise self.error(obj, f"attribute {name!r} is not a UTF-8 string")
         return text
 
+    def one_line_attribute(self, obj, name):
+        """A string attribute the report prints within one of its lines: a control character (a line
+        break) could forge a line, so it is refused."""
+        text = self.string_attribute(obj, name)
+        if _has_control_characters(text):
+            raise self.error(obj, f"attribute {name!r} holds control characters (it is printed as one line)")
+        return text
+
     def float_attribute(self, obj, name):
         value = np.asarray(self.attribute(obj, name))
         if value.shape not in ((), (1,)) or value.dtype != np.float64:
@@ -561,10 +569,9 @@ def _read_expected(reader, group):
     if not np.all(np.isfinite(value)):
         raise reader.error(value_dataset, "has a NaN or infinite element")
     attributes = {name: _read_any_attribute(reader, group, name) for name in reader.attribute_names(group)}
-    for name in EXPECTED_STRING_ATTRIBUTES:
-        attributes[name] = reader.string_attribute(group, name)
-    if _has_control_characters(attributes["scheme"]):  # printed in a skip line of the report
-        raise reader.error(group, "attribute 'scheme' holds control characters (it is printed as one line)")
+    for name in EXPECTED_STRING_ATTRIBUTES:  # the scheme is printed in a skip line of the report
+        read = reader.one_line_attribute if name == "scheme" else reader.string_attribute
+        attributes[name] = read(group, name)
     for name in ("tolerance_abs", "tolerance_rel"):
         tolerance = reader.float_attribute(group, name)
         if not (math.isfinite(tolerance) and tolerance >= 0):
@@ -643,10 +650,8 @@ def read_candidate(path):
             group = reader.group(cases, case_id)
             values[case_id] = {name: _read_candidate_value(reader, reader.dataset(group, name))
                                for name in reader.names(group)}
-        code, scheme = reader.string_attribute(root, "code"), reader.string_attribute(root, "scheme")
-        for name, text in (("code", code), ("scheme", scheme)):  # printed in the report's first line
-            if _has_control_characters(text):
-                raise reader.error(root, f"attribute {name!r} holds control characters (it is printed as one line)")
+        # both printed in the report's first line
+        code, scheme = reader.one_line_attribute(root, "code"), reader.one_line_attribute(root, "scheme")
         return Candidate(str(path), code, scheme, values)
 
 

@@ -30,12 +30,8 @@ inline Candidate load_candidate(const std::string& path) {
   const std::vector<std::int64_t> version = f.integer_attribute("/", "format_version");
   if (version.size() != 2 || version[0] != 1) throw f.error("/ attribute format_version", "is not [1, minor]; this reader reads version 1.x");
   c.format_version = {version[0], version[1]};
-  c.code = f.string_attribute("/", "code");
-  c.scheme = f.string_attribute("/", "scheme");
-  // Both are printed in the report's first line: a line break could forge a line of it.
-  for (const auto& [name, text] : {std::pair{"code", &c.code}, std::pair{"scheme", &c.scheme}})
-    if (hdf5::detail::has_control_characters(*text))
-      throw f.error(std::string("/ attribute ") + name, "holds control characters (it is printed as one line)");
+  c.code = f.one_line_attribute("/", "code");  // both printed in the report's first line
+  c.scheme = f.one_line_attribute("/", "scheme");
   for (const auto& id : f.children("/cases")) {
     const std::string group = "/cases/" + id;
     if (f.kind(group) != hdf5::File::Kind::group) throw f.error(group, "is not a group (a case holds one dataset per quantity)");

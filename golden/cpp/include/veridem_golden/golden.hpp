@@ -169,10 +169,7 @@ inline Expected read_expected(const hdf5::File& f, const std::string& group, con
   e.units = f.string_attribute(group, "units");
   e.convention = f.string_attribute(group, "convention");
   e.oracle = f.string_attribute(group, "oracle");
-  e.scheme = f.string_attribute(group, "scheme");
-  // Printed in a skip line of the report ("scheme …; the candidate's is …"): a line break could forge a line of it.
-  if (hdf5::detail::has_control_characters(e.scheme))
-    throw f.error(group + " attribute scheme", "holds control characters (it is printed as one line)");
+  e.scheme = f.one_line_attribute(group, "scheme");  // printed in a skip line ("scheme …; the candidate's is …")
   e.comparison = one_of(f, group, "comparison", {"elementwise", "rows-unordered"});
   e.horizon = one_of(f, group, "horizon", {"stepwise", "statistic"});
   e.tolerance_abs = tolerance(f, group, "tolerance_abs");

@@ -220,6 +220,15 @@ class File {
     return std::move(values.front());
   }
 
+  // A string attribute the report prints within one of its lines: a control
+  // character (a line break) could forge a line, so it is refused.
+  std::string one_line_attribute(const std::string& object, const std::string& name) const {
+    std::string text = string_attribute(object, name);
+    if (detail::has_control_characters(text))
+      throw error(attribute_path(object, name), "holds control characters (it is printed as one line)");
+    return text;
+  }
+
   // A string attribute, scalar or one-dimensional.
   std::vector<std::string> string_list_attribute(const std::string& object, const std::string& name) const {
     const SilentErrors silent;
