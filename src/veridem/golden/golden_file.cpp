@@ -6,8 +6,10 @@
 #include "veridem/version.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace veridem::golden {
 namespace {
@@ -161,14 +163,14 @@ std::vector<std::string> differences(const h5::InputFile& file, const Case& c) {
     for (const bin50& v : q.value) nearest.push_back(bin50(double(v)));
     compare(q.name, nearest, g + "/value", false);
     if (q.precision == "bin50") compare(q.name + " (exact)", q.value, g + "/value", true);
-    for (const char* t : {"tolerance_abs", "tolerance_rel"}) {
-      const double fresh = std::string(t) == "tolerance_abs" ? q.tolerance_abs : q.tolerance_rel;
-      if (!file.exists(g)) continue;
-      const bool stored = file.has_attribute(g, t);
-      if (!stored || file.read_float64_attribute(g, t) != fresh)
-        found.push_back(q.name + ": " + t + " " + to_decimal(fresh) + ", the file has " +
-                        (stored ? to_decimal(file.read_float64_attribute(g, t)) : std::string("none")));
-    }
+    if (file.exists(g))
+      for (const auto& [t, fresh] : {std::pair{"tolerance_abs", q.tolerance_abs}, std::pair{"tolerance_rel", q.tolerance_rel}}) {
+        const std::optional<double> stored =
+            file.has_attribute(g, t) ? std::optional<double>(file.read_float64_attribute(g, t)) : std::nullopt;
+        if (stored != fresh)
+          found.push_back(q.name + ": " + t + " " + to_decimal(fresh) + ", the file has " +
+                          (stored ? to_decimal(*stored) : std::string("none")));
+      }
   }
   const std::string state = at + "/input/particles/all/";
   compare("input position", exact_values(flat(c.state.particles.position)), state + "position", false);
