@@ -197,9 +197,9 @@ class CheckCommand(unittest.TestCase):
         self.assertIn("writing to the standard output failed", result.stderr)
 
     def test_closed_standard_streams_are_no_success(self):
-        """With standard input and output closed, the reading child's pipe took their numbers and the
-        report went into it: exit 0 and no report.  Now a closed output is a failed write, whatever else
-        is closed."""
+        """With standard input and output closed, the pipe to the reading child took their numbers, the
+        child's standard output was its own closed end of it, and the report was lost with exit 0.  Now a
+        closed output is a failed write, whatever else is closed."""
         for closed in ((1,), (0, 1), (0, 1, 2)):
             with self.subTest(closed=closed):
                 result = subprocess.run([VERIDEM, "check", str(self.candidate), "--golden", str(self.dir / "golden")],

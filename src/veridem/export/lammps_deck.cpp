@@ -56,17 +56,20 @@ template <class Effect> struct ParameterOf {
   }
 };
 
-template <class Effect> bool has(const Scene& scene) { return scene.effect(std::string(Effect::name)) != nullptr; }
+// The scene's entry for Effect, or nullptr when the scene does not name it.
+template <class Effect> const EffectSpec* effect_of(const Scene& scene) { return scene.effect(std::string(Effect::name)); }
+
+template <class Effect> bool has(const Scene& scene) { return effect_of<Effect>(scene) != nullptr; }
 
 // The value, 0 when the scene does not name the effect.
 template <class Effect> double parameter(const Scene& scene, ParameterOf<Effect> p) {
-  const EffectSpec* e = scene.effect(std::string(Effect::name));
+  const EffectSpec* e = effect_of<Effect>(scene);
   return e ? e->parameters.at(std::string(p.key)).template as<double>() : 0.0;
 }
 
 // The scene's exact decimal text, "0" when the scene does not name the effect.
 template <class Effect> std::string parameter_text(const Scene& scene, ParameterOf<Effect> p) {
-  const EffectSpec* e = scene.effect(std::string(Effect::name));
+  const EffectSpec* e = effect_of<Effect>(scene);
   return e ? e->parameters.at(std::string(p.key)).decimal : "0";
 }
 
