@@ -8,6 +8,15 @@
 set(CMAKE_UNITY_BUILD ${VERIDEM_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
 
+# In Release the test programs compile at -O1, the library they link at -O3
+# (docs/building.md, point 7): the physics a test runs at length is the
+# library's, and at -O1 the tests compile in about a quarter less time.  The
+# results are the same bit for bit (-ffp-contract=off,
+# cmake/compiler_flags.cmake).  This also reaches the tests' precompiled
+# header, made in tests/reference: with a header made at -O3, a test program
+# compiled at -O1 took as long as at -O3.
+add_compile_options($<$<CONFIG:Release>:-O1>)
+
 add_subdirectory(reference)
 add_subdirectory(unit)
 add_subdirectory(property)
