@@ -172,6 +172,25 @@ class Run(unittest.TestCase):
         with open(self.path("a.h5"), "rb") as a, open(self.path("b.h5"), "rb") as b:
             self.assertEqual(a.read(), b.read())
 
+    def test_a_run_that_sorts_in_space_lists_its_particles_by_id(self):
+        # Radii and masses never change, so a file listing particles by id has
+        # the unsorted run's radii and masses in every stage.  The positions
+        # are another realisation once particles touch several others (the
+        # force sums round in another order; with at most one contact each
+        # they would be the same, tests/unit/test_spatial_sort.cpp): the
+        # jammed packing of 40 spheres, sorted every 7 steps.
+        plain = self.write_scene(TWO_COMPRESSIONS_SCENE, "plain.toml")
+        text = TWO_COMPRESSIONS_SCENE.replace("[[stages]]", "[pair_search]\nsort_every = 7\n[[stages]]", 1)
+        sorted_scene = self.write_scene(text, "sorted.toml")
+        veridem("run", plain, "-o", self.path("plain.h5"), "-q")
+        veridem("run", sorted_scene, "-o", self.path("sorted.h5"), "-q")
+        with h5py.File(self.path("plain.h5"), "r") as a, h5py.File(self.path("sorted.h5"), "r") as b:
+            for stage in ("1_randomise", "2_compress", "3_compress", "4_relax"):
+                for name in ("radius", "mass"):
+                    np.testing.assert_array_equal(a[f"stages/{stage}/state/{name}"][()], b[f"stages/{stage}/state/{name}"][()])
+            self.assertFalse(np.array_equal(a["stages/4_relax/state/position"][()], b["stages/4_relax/state/position"][()]),
+                             "identical positions: the run never sorted, or no particle ever touched two")
+
     def test_quad_state_is_stored_exactly(self):
         scene = self.write_scene(SMALL_SCENE.format(precision="float128"))
         veridem("run", scene, "-o", self.path("q.h5"), "-q")

@@ -101,10 +101,10 @@ class Resume(unittest.TestCase):
     def tearDown(self):
         self.folder.cleanup()
 
-    def scene(self, precision="double", name="resume.toml"):
+    def scene(self, precision="double", name="resume.toml", extra=""):
         path = os.path.join(self.dir, name)
         with open(path, "w") as f:
-            f.write(SCENE.replace("{precision}", precision))
+            f.write(SCENE.replace("{precision}", precision) + extra)
         return path
 
     def run_veridem(self, *args):
@@ -146,8 +146,8 @@ class Resume(unittest.TestCase):
             self.assertIsNotNone(label, "a SIGKILL left no readable checkpoint")
             stages_killed.append(label.split()[1])
 
-    def check_resumes_bit_identical(self, precision, seed, every):
-        scene = self.scene(precision)
+    def check_resumes_bit_identical(self, precision, seed, every, extra=""):
+        scene = self.scene(precision, extra=extra)
         whole = os.path.join(self.dir, "whole.h5")
         done = self.run_veridem(scene, "-o", whole, "--checkpoint-every", "0")
         self.assertEqual(done.returncode, 0, done.stderr)
@@ -169,6 +169,14 @@ class Resume(unittest.TestCase):
     def test_long_double_killed_many_times_ends_bit_identical(self):
         stages = self.check_resumes_bit_identical("long_double", 2, 0.3)
         print(f"\nlong double: killed {len(stages)} times, in {sorted(set(stages))}", file=sys.stderr)
+
+    def test_sorting_in_space_killed_many_times_ends_bit_identical(self):
+        # The checkpoint keeps the slots' ids and the steps since the last
+        # sort, so the resumed run sorts at the same steps and sums its forces
+        # in the same order (partition/spatial_sort.hpp); 37 steps between
+        # sorts puts sorts inside every stage, and between checkpoints.
+        stages = self.check_resumes_bit_identical("double", 3, 0.05, "[pair_search]\nsort_every = 37\n")
+        print(f"\ndouble, sorting: killed {len(stages)} times, in {sorted(set(stages))}", file=sys.stderr)
 
     def interrupted_checkpoint(self, scene, out):
         """A checkpoint of `scene` (the run killed right after writing it)."""

@@ -1,5 +1,6 @@
 add_executable(unit_tests
   test_partition.cpp
+  test_spatial_sort.cpp
   test_neighbour_list.cpp
   test_wide_screen.cpp
   test_scene_errors.cpp

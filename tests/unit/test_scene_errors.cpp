@@ -96,6 +96,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"unknown scheme", good + "[integrator]\nscheme = \"rk4_event\"\n", "s.toml:19:10: unknown 'scheme' 'rk4_event' in [integrator] (velocity_verlet, rk4_events); did you mean 'rk4_events'?"},
         BadScene{"scheme not a string", good + "[integrator]\nscheme = 4\n", "s.toml:19:10: 'scheme' must be a string"},
         BadScene{"unknown integrator key", good + "[integrator]\norder = 4\n", "unknown key 'order' in [integrator]"},
+        BadScene{"negative sort interval", good + "[pair_search]\nsort_every = -1\n", "s.toml:19:14: 'sort_every' must be a non-negative integer (steps between spatial sorts; 0: never)"},
+        BadScene{"fractional sort interval", good + "[pair_search]\nsort_every = 1.5\n", "s.toml:19:14: 'sort_every' must be a non-negative integer"},
+        BadScene{"sorting with the event scheme", good + "[integrator]\nscheme = \"rk4_events\"\n[pair_search]\nsort_every = 10\n", "s.toml:21:14: 'sort_every' in [pair_search] needs [integrator] scheme = \"velocity_verlet\""},
+        BadScene{"unknown pair_search key", good + "[pair_search]\nevery = 4\n", "unknown key 'every' in [pair_search]"},
         BadScene{"unknown parameter", replaced("gamma = 1", "gama = 1"), "unknown key 'gama' in [effects.normal_dashpot]; did you mean 'gamma'?"},
         BadScene{"dashpot without spring", replaced("linear_spring = { k = 1e8 }", ""), "needs exactly one spring ('linear_spring', 'hertz_spring')"},
         BadScene{"two springs", replaced("linear_spring = { k = 1e8 }", "linear_spring = { k = 1e8 }\nhertz_spring = { effective_modulus = 1e9 }"), "needs exactly one spring"},
@@ -171,6 +175,13 @@ TEST(Scene, ProbeDefaultsAreTheDocumentedOnes) {
     EXPECT_EQ(n->value, std::stod(n->decimal)) << key << ": the double and the decimal text of the default differ";
   }
   EXPECT_EQ(documented, in_code);
+}
+
+// [pair_search] sort_every: steps between spatial sorts; without it, never.
+TEST(Scene, ReadsTheSortInterval) {
+  EXPECT_EQ(parse_scene(good, "s.toml").sort_every, 0u);
+  EXPECT_EQ(parse_scene(good + "[pair_search]\nsort_every = 1000\n", "s.toml").sort_every, 1000u);
+  EXPECT_EQ(parse_scene(good + "[pair_search]\nsort_every = 0\n", "s.toml").sort_every, 0u);
 }
 
 // [integrator] scheme selects the scheme; without it, velocity Verlet.

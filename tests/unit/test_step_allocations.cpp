@@ -23,7 +23,8 @@
 // pairs fluctuate widely (40 to 76 candidates) that the list does outgrow
 // its room.  FIRE relaxes the same spheres squeezed to volume fraction 0.66
 // from rest.  The strain of these runs is too small to change the cell
-// counts; NoneWhenPureShearAddsCells changes them.
+// counts; NoneWhenPureShearAddsCells changes them.  The same time steps
+// with a spatial sort every 10 steps allocate no more.
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
@@ -170,6 +171,19 @@ TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomInTimeSteps) {
   using T = TypeParam;
   Simulation<Paper, T> sim(testing::fast_gas<T>(150, 11), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
   sim.set_strain_rate(Vec3<T>(-5000, 0, 5000));
+  first_exp_of_the_process<T>();
+  expect_allocations_only_when_the_list_outgrows_its_room(sim, [&] { sim.step(); });
+}
+
+// Sorting in space every 10 steps (partition/spatial_sort.hpp): the first
+// sort makes its buffers, before counting; every later sort, with the list's
+// rebuild that follows it, reuses them.
+TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomWhileSorting) {
+  using T = TypeParam;
+  Simulation<Paper, T> sim(testing::fast_gas<T>(150, 11), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
+  sim.set_strain_rate(Vec3<T>(-5000, 0, 5000));
+  sim.sort_spatially();
+  sim.sort_spatially_every(10);
   first_exp_of_the_process<T>();
   expect_allocations_only_when_the_list_outgrows_its_room(sim, [&] { sim.step(); });
 }

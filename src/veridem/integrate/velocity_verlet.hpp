@@ -20,6 +20,7 @@
 #include "veridem/integrate/event_rk4.hpp"
 #include "veridem/integrate/motion.hpp"
 #include "veridem/integrate/scheme.hpp"
+#include "veridem/partition/spatial_sort.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -44,10 +45,16 @@ template <class Model, class T> class Simulation {
   Simulation(Simulation&&) = default;
   Simulation& operator=(const Simulation&) = default;
   Simulation& operator=(Simulation&&) = default;
-  Motion<T> motion() const { return {s_, force_, strain_at_rate_start_, steps_at_rate_}; }
+  Motion<T> motion() const { return {s_, force_, strain_at_rate_start_, steps_at_rate_, sort_.steps_since()}; }
   void step();
   // Prescribed true strain rate of the box edges from now on [1/s].
   void set_strain_rate(const Vec3<T>& rate);
+  // Sorts the particles in space after every `steps` steps from now on, 0:
+  // never (partition/spatial_sort.hpp); velocity Verlet only.
+  void sort_spatially_every(std::size_t steps);
+  std::size_t sort_every() const { return sort_.every(); }
+  // Sorts them now (what a due sort does after a step).
+  void sort_spatially();
   // Applies a strain step instantly (an affine jump, used by probes).
   void apply_strain(const Vec3<T>& strain);
 
@@ -117,6 +124,12 @@ template <class Model, class T> class Simulation {
 
   void event_step();
 
+  // The event scheme keeps its contacts by slot between substeps.
+  void refuse_sorting_unless_velocity_verlet() const {
+    if (scheme_ != Scheme::velocity_verlet)
+      throw std::invalid_argument("sorting the particles in space is for the velocity_verlet scheme only");
+  }
+
   // Raises the alarm for the first pair beyond its limit.  Coincident centres
   // (|l| = 0) have no normal (pair_geometry divides by |l|: 0/0), so their
   // force came out NaN: the forces are recomputed without them, which is
@@ -141,8 +154,9 @@ template <class Model, class T> class Simulation {
   Scheme scheme_;
   EventRk4<Model, T> events_;  // used by Scheme::rk4_events only
   CellList<T> cells_;
+  SpatialSort<T> sort_;
   std::vector<Vec3<T>> force_;
-  T r_min_;  // the smallest radius, for the overlap alarm
+  T r_min_, r_max_;  // the smallest radius (for the overlap alarm) and the largest
   // The box strain when the current strain rate was set, and the steps since.
   Vec3<T> strain_at_rate_start_;
   std::size_t steps_at_rate_ = 0;
@@ -155,9 +169,9 @@ template <class Model, class T> class Simulation {
 template <class Model, class T>
 Simulation<Model, T>::Simulation(System<T> system, Params params, T dt, Scheme scheme)
     : s_(std::move(system)), p_(std::move(params)), dt_(dt), scheme_(scheme), strain_at_rate_start_(s_.box.strain) {
-  const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  r_max_ = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
   r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
-  cells_.build(s_, r_max);
+  cells_.build(s_, r_max_);
   screened_forces();
 }
 
@@ -168,9 +182,10 @@ Simulation<Model, T>::Simulation(Motion<T> motion, Params params, T dt)
   if (force_.size() != s_.particles.size())
     throw std::invalid_argument("Simulation: " + std::to_string(force_.size()) + " forces for " +
                                 std::to_string(s_.particles.size()) + " particles");
-  const T r_max = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  r_max_ = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
   r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
-  cells_.build(s_, r_max);
+  cells_.build(s_, r_max_);
+  sort_.set_steps_since(motion.steps_since_sort);
 }
 
 template <class Model, class T> Simulation<Model, T>::~Simulation() = default;
@@ -187,6 +202,19 @@ template <class Model, class T> void Simulation<Model, T>::step() {
   refresh_forces();
   for (std::size_t i = 0; i < n; ++i) v[i] += (dt_ / 2) * force_[i] / m[i];
   s_.time += dt_;
+  if (sort_.count_step() && !alarm_.raised) sort_spatially();  // a raised alarm names slots, and stops the run
+}
+
+// After a sort the slots hold other particles: the list is built anew.
+template <class Model, class T> void Simulation<Model, T>::sort_spatially() {
+  refuse_sorting_unless_velocity_verlet();
+  sort_.sort(s_, force_, static_cast<double>(r_max_ + cells_.skin() / 2));
+  cells_.build(s_, r_max_, cells_.skin());
+}
+
+template <class Model, class T> void Simulation<Model, T>::sort_spatially_every(std::size_t steps) {
+  if (steps > 0) refuse_sorting_unless_velocity_verlet();
+  sort_.set_every(steps);
 }
 
 template <class Model, class T> void Simulation<Model, T>::event_step() {

@@ -40,7 +40,8 @@ template <class T> void write_series(const h5::Node& g, const std::vector<Snapsh
 }
 }  // namespace detail
 
-template <class T> void write_state(const h5::Node& g, const System<T>& s) {
+// The particles in their slots' order, and the box and time.
+template <class T> void write_state_as_stored(const h5::Node& g, const System<T>& s) {
   const std::size_t n = s.particles.size();
   write_exact(g, "position", flatten(s.particles.position), {n, 3});
   write_exact(g, "velocity", flatten(s.particles.velocity), {n, 3});
@@ -50,6 +51,13 @@ template <class T> void write_state(const h5::Node& g, const System<T>& s) {
   write_exact(g, "box_reference_edges", std::vector<T>{b.reference_edges.x(), b.reference_edges.y(), b.reference_edges.z()}, {3});
   write_exact(g, "box_strain", std::vector<T>{b.strain.x(), b.strain.y(), b.strain.z()}, {3});
   write_exact(g, "time", std::vector<T>{s.time}, {});
+}
+
+// A state as every reader expects it: the particles listed by id, whether
+// or not the run sorted them in space (partition/spatial_sort.hpp).
+template <class T> void write_state(const h5::Node& g, const System<T>& s) {
+  if (s.particles.id.empty()) write_state_as_stored(g, s);
+  else write_state_as_stored(g, in_id_order(s));
 }
 
 // The observables of a probe's base state that the probe table stores

@@ -6,7 +6,10 @@
 // stage in progress (its index, the step it was saved after, its planned
 // steps, its record so far) and the simulation's Motion
 // (integrate/motion.hpp): state, box strain rate, forces of the
-// last evaluation, origin of the box strain.  It is written atomically
+// last evaluation, origin of the box strain, and for a run that sorts its
+// particles in space the steps since the last sort and the slots' ids (the
+// state and forces are stored in the slots' order, so that the resumed
+// run sums its forces in the same order).  It is written atomically
 // (io/h5_file.hpp: temporary file, fsync, rename), so a run killed at any
 // moment leaves the previous checkpoint or the new one, never a torn file.
 // A run continued from it ends bit-identical to one never interrupted.
@@ -16,6 +19,7 @@
 #include "veridem/protocol/run_scene.hpp"
 #include "veridem/integrate/motion.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -44,12 +48,15 @@ void write_checkpoint(const std::string& path, const Scene& scene, const std::ve
   c.attribute("step", std::vector<long long>{static_cast<long long>(step)});
   c.attribute("planned_steps", std::vector<long long>{static_cast<long long>(planned_steps)});
   c.attribute("steps_at_rate", std::vector<long long>{static_cast<long long>(motion.steps_at_rate)});
+  c.attribute("steps_since_sort", std::vector<long long>{static_cast<long long>(motion.steps_since_sort)});
   const h5::Node record = c.group("record");
   record.attribute("name", current.name);
   detail::write_series(record.group("series"), current.series);
   if (!current.probes.empty()) write_probes(record.group("probes"), current.probes);
   const h5::Node m = c.group("motion");
-  write_state(m.group("state"), motion.system);
+  write_state_as_stored(m.group("state"), motion.system);
+  const std::vector<std::size_t>& ids = motion.system.particles.id;
+  if (!ids.empty()) m.dataset("id", std::vector<double>(ids.begin(), ids.end()), {ids.size()});  // exact below 2^53
   const auto vector = [](const Vec3<T>& v) { return std::vector<T>{v.x(), v.y(), v.z()}; };
   write_exact(m, "box_strain_rate", vector(motion.system.box.strain_rate), {3});
   write_exact(m, "strain_at_rate_start", vector(motion.strain_at_rate_start), {3});
@@ -64,6 +71,22 @@ inline std::size_t count_attribute(const h5::InputFile& f, const std::string& ob
   const long long v = f.read_integer_attribute(object, name);
   if (v < 0) throw std::runtime_error(f.path() + ": attribute " + name + " of " + object + " is negative");
   return static_cast<std::size_t>(v);
+}
+
+// The slots' ids: a permutation of 0 .. n-1, or a clear error.
+inline std::vector<std::size_t> read_ids(const h5::InputFile& f, const std::string& dataset, std::size_t n) {
+  const h5::Array<double> stored = f.read_float64(dataset);
+  std::vector<std::size_t> ids(n);
+  std::vector<bool> seen(n, false);
+  bool permutation = stored.shape == std::vector<std::size_t>{n};
+  for (std::size_t k = 0; k < n && permutation; ++k) {
+    const double v = stored.values[k];
+    permutation = v >= 0 && v < double(n) && v == std::floor(v) && !seen[static_cast<std::size_t>(v)];
+    if (permutation) seen[ids[k] = static_cast<std::size_t>(v)] = true;
+  }
+  if (!permutation)
+    throw std::runtime_error(f.path() + ": " + dataset + " is not a permutation of the " + std::to_string(n) + " particle ids");
+  return ids;
 }
 }  // namespace detail
 
@@ -101,6 +124,9 @@ template <class T> RunCheckpoint<T> read_checkpoint(const std::string& path, con
       detail::vectors(detail::values_of_shape<T>(f, "/checkpoint/motion/strain_at_rate_start", {3}))[0];
   c.motion.force = detail::vectors(detail::values_of_shape<T>(f, "/checkpoint/motion/force", {n, 3}));
   c.motion.steps_at_rate = detail::count_attribute(f, "/checkpoint", "steps_at_rate");
+  if (f.has_attribute("/checkpoint", "steps_since_sort"))  // absent in checkpoints from before sorting existed
+    c.motion.steps_since_sort = detail::count_attribute(f, "/checkpoint", "steps_since_sort");
+  if (f.exists("/checkpoint/motion/id")) c.motion.system.particles.id = detail::read_ids(f, "/checkpoint/motion/id", n);
   c.dt = detail::values_of_shape<T>(f, "/checkpoint/dt", {})[0];
   c.k_star = detail::values_of_shape<T>(f, "/checkpoint/k_star", {})[0];
   return c;

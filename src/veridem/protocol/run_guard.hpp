@@ -1,5 +1,5 @@
 // The run guard (docs/hard-cases.md, "Runtime guards"): what is wrong with a
-// simulation's current state, in words naming the particles, or nothing.
+// simulation's current state, in words naming the particles (by id), or nothing.
 //
 //   overlap   a pair beyond the overlap limit (contact/overlap_limit.hpp),
 //             found by the force loop itself in every force evaluation;
@@ -14,6 +14,7 @@
 
 #include "veridem/integrate/velocity_verlet.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -52,7 +53,7 @@ template <class Model, class T> std::string overlap_problem(const Simulation<Mod
   using std::sqrt;
   const T distance = sqrt(minimum_image(x.position[a.i], x.position[a.j], sim.system().box.edges()).squaredNorm());
   const T fraction = (x.radius[a.i] + x.radius[a.j] - distance) / std::min(x.radius[a.i], x.radius[a.j]);
-  const std::string pair = "particles " + std::to_string(a.i) + " and " + std::to_string(a.j);
+  const std::string pair = "particles " + std::to_string(x.id_of(a.i)) + " and " + std::to_string(x.id_of(a.j));
   if (!(distance > 0))
     return pair + " have coincident centres (distance 0): the contact has no normal; two spheres never get there "
                   "unless the time step or the driving is far too large, or the input places them so";
@@ -66,8 +67,9 @@ template <class Model, class T> std::string non_finite_problem(const Simulation<
   std::vector<std::size_t> bad;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!detail::finite(p.position[i]) || !detail::finite(p.velocity[i]) || !detail::finite(sim.forces()[i]))
-      bad.push_back(i);
+      bad.push_back(p.id_of(i));
   if (bad.empty()) return "";
+  std::sort(bad.begin(), bad.end());
   return "non-finite (NaN or Inf) position, velocity or force of particle" + std::string(bad.size() > 1 ? "s " : " ") +
          detail::id_list(bad);
 }

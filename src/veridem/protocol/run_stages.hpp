@@ -40,6 +40,7 @@ StagedRun<T> run_stages(const Scene& scene, Progress& progress, const Checkpoint
   if (!resumed) start = starting_point<M, T>(scene, params);
   Simulation<M, T> sim = resumed ? Simulation<M, T>(std::move(resumed->motion), params, resumed->dt)
                                  : Simulation<M, T>(std::move(start->system), params, start->dt, scene.scheme);
+  sim.sort_spatially_every(scene.sort_every);
   const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
                                 {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),
                                  relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")}};

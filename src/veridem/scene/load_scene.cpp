@@ -114,7 +114,7 @@ void fraction(const Reader& r, const Number& n, const std::string& key) {
 
 constexpr std::string_view top_keys[] = {"seed",      "precision", "start",  "particles", "box",
                                          "effects",   "time_step", "probes", "stages",    "output",
-                                         "integrator"};
+                                         "integrator", "pair_search"};
 constexpr std::string_view start_keys[] = {"file", "stage", "golden", "case"};
 constexpr std::string_view probe_keys[] = {"amplitude", "unbalanced_force", "max_duration", "relaxation"};
 constexpr std::string_view relaxation_methods[] = {"damped", "fire"};  // relax/relax_to_equilibrium.hpp
@@ -125,6 +125,7 @@ constexpr std::string_view box_keys[] = {"volume_fraction", "edges"};
 constexpr std::string_view time_step_keys[] = {"seconds", "tc_divisor"};
 constexpr std::string_view output_keys[] = {"file", "sample_every"};
 constexpr std::string_view integrator_keys[] = {"scheme"};
+constexpr std::string_view pair_search_keys[] = {"sort_every"};
 void nonzero(const Reader& r, const Number& n, const std::string& key) { require(r, n, n.value != 0, key, "must not be 0"); }
 
 // The node's integer, or none if it is not a TOML integer.  (toml++'s
@@ -472,6 +473,20 @@ void read_integrator(const Reader& r, const toml::table& t, Scene& scene) {
   }
 }
 
+// After [integrator]: sorting is for velocity Verlet only (its checkpoints
+// keep the sort's step count; the event scheme keeps a contact set by slot).
+void read_pair_search(const Reader& r, const toml::table& t, Scene& scene) {
+  r.only_keys(t, "[pair_search]", pair_search_keys);
+  if (const toml::node* n = t.get("sort_every")) {
+    const auto v = integer_of(*n);
+    if (!v || *v < 0) r.fail(*n, "'sort_every' must be a non-negative integer (steps between spatial sorts; 0: never)");
+    if (*v > 0 && scene.scheme != Scheme::velocity_verlet)
+      r.fail(*n, "'sort_every' in [pair_search] needs [integrator] scheme = \"velocity_verlet\": the event scheme keeps "
+                 "its contacts by slot and does not sort");
+    scene.sort_every = static_cast<std::size_t>(*v);
+  }
+}
+
 void read_output(const Reader& r, const toml::table& t, Scene& scene) {
   r.only_keys(t, "[output]", output_keys);
   if (const toml::node* f = t.get("file")) scene.output.file = r.string(*f, "file");
@@ -539,6 +554,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     read_time_step(r, section("time_step"), r.place(*root.get("time_step")), scene);
   if (const toml::node* probes = root.get("probes")) read_probes(r, r.table(*probes, "probes"), scene);
   if (const toml::node* integrator = root.get("integrator")) read_integrator(r, r.table(*integrator, "integrator"), scene);
+  if (const toml::node* search = root.get("pair_search")) read_pair_search(r, r.table(*search, "pair_search"), scene);
   const toml::node* stages = root.get("stages");
   if (!stages) r.fail(top, "missing [[stages]]: a scene needs at least one stage");
   read_stages(r, *stages, scene);

@@ -148,6 +148,7 @@ struct Scene {
   TimeStepSpec time_step;  // with [start] and no [time_step]: the file's dt
   ProbeSpec probes;
   Scheme scheme = Scheme::velocity_verlet;  // [integrator] scheme
+  std::size_t sort_every = 0;  // [pair_search]: steps between spatial sorts, 0 never (partition/spatial_sort.hpp)
   std::vector<Stage> stages;
   OutputSpec output;
 

@@ -19,8 +19,13 @@ template <class T> struct Particles {
   std::vector<Vec3<T>> velocity;  // [m/s], peculiar
   std::vector<T> radius;          // [m]
   std::vector<T> mass;            // [kg]
+  // Which particle each slot holds, once a run has sorted the particles in
+  // space (partition/spatial_sort.hpp); empty until then, when slot i holds
+  // particle i.  Files always list particles by id (io/run_writer.hpp).
+  std::vector<std::size_t> id;
 
   std::size_t size() const { return radius.size(); }
+  std::size_t id_of(std::size_t slot) const { return id.empty() ? slot : id[slot]; }
 };
 
 template <class T> T sphere_volume(const T& radius) { return 4 * pi<T>() * radius * radius * radius / 3; }
@@ -30,5 +35,21 @@ template <class T> struct System {
   PeriodicBox<T> box;
   T time = 0;
 };
+
+// s with its particles back in the order of their ids, and no ids.
+template <class T> System<T> in_id_order(const System<T>& s) {
+  System<T> out = s;
+  const Particles<T>& from = s.particles;
+  Particles<T>& to = out.particles;
+  to.id.clear();
+  for (std::size_t slot = 0; slot < from.id.size(); ++slot) {
+    const std::size_t i = from.id[slot];
+    to.position[i] = from.position[slot];
+    to.velocity[i] = from.velocity[slot];
+    to.radius[i] = from.radius[slot];
+    to.mass[i] = from.mass[slot];
+  }
+  return out;
+}
 
 }  // namespace veridem
