@@ -42,9 +42,17 @@ template <class T> T paper_dt(const System<T>& s) {
 }
 
 // Steps the model on s; reports particle-steps per second and rebuilds
-// (and, for the event scheme, substeps per step).
-template <class M, class T> void steps(benchmark::State& state, const System<T>& s, Scheme scheme = Scheme::velocity_verlet) {
+// (and, for the event scheme, substeps per step).  sort_every > 0: the
+// particles are sorted in space before the timing and every sort_every
+// steps during it, as [pair_search] sort_every does (a run of fewer
+// iterations pays less than its share of sorts: SpatialSort/ gives their cost).
+template <class M, class T>
+void steps(benchmark::State& state, const System<T>& s, Scheme scheme = Scheme::velocity_verlet, std::size_t sort_every = 0) {
   Simulation<M, T> sim(s, make_params<M>(T(100000000), T(1), T(1) / 10), paper_dt(s), scheme);
+  if (sort_every > 0) {
+    sim.sort_spatially();
+    sim.sort_spatially_every(sort_every);
+  }
   const std::size_t builds = sim.cells().builds();
   double substeps = 0;
   for (auto _ : state) {
@@ -88,34 +96,14 @@ System<double> tiled(const System<double>& s, int n) {
   return out;
 }
 
-// s with its particles in another order: `shuffled` (a random permutation,
-// the order of a packing generated at random) or `morton` (sorted along the
-// Z-order curve of cells 2.2 r_max wide: neighbours in space close in
-// memory, in every direction).  What spatial reordering would buy.
-std::uint64_t morton_key(const std::array<std::uint64_t, 3>& c) {
-  std::uint64_t key = 0;
-  for (int bit = 0; bit < 21; ++bit)
-    for (int k = 0; k < 3; ++k) key |= ((c[k] >> bit) & 1u) << (3 * bit + k);
-  return key;
-}
-
-System<double> reordered(const System<double>& s, const std::string& how) {
+// s with its particles in random order (a fixed permutation): the order of
+// a packing generated from a random gas, for a packing that is not.
+System<double> shuffled(const System<double>& s) {
   const std::size_t n = s.particles.size();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  if (how == "shuffled") {
-    std::mt19937_64 random(5);
-    std::shuffle(order.begin(), order.end(), random);
-  } else {
-    const double width = 2.2 * *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
-    std::vector<std::uint64_t> key(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::array<std::uint64_t, 3> c;
-      for (int k = 0; k < 3; ++k) c[k] = std::uint64_t(std::max(0.0, s.particles.position[i][k] / width));
-      key[i] = morton_key(c);
-    }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-  }
+  std::mt19937_64 random(5);
+  std::shuffle(order.begin(), order.end(), random);
   System<double> out;
   out.box = s.box;
   for (std::size_t i : order) {
@@ -158,11 +146,29 @@ template <class T> void bare_kernel(benchmark::State& state, const System<double
   state.counters["contacts_per_s"] = benchmark::Counter(double(branch.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// One sort of the particles in space, with the list's rebuild that follows
+// it: per step, a sort every 1000 steps costs a thousandth of this.
+template <class T> void spatial_sort(benchmark::State& state, const System<T>& s) {
+  Simulation<Paper, T> sim(s, make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt(s));
+  for (auto _ : state) sim.sort_spatially();
+  state.counters["particles"] = double(s.particles.size());
+}
+
+// Steps/<T>: the packing in its stored order; Steps/<T>/sorted: sorted in
+// space every 1000 steps ([pair_search] sort_every = 1000).
 template <class T> void register_precision(const std::string& file) {
   const std::string name = std::string(precision_name<T>());
   benchmark::RegisterBenchmark(("Steps/" + name).c_str(), [file](benchmark::State& st) {
     static const System<T> s = read_state<T>(file);
     steps<Paper, T>(st, s);
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("Steps/" + name + "/sorted").c_str(), [file](benchmark::State& st) {
+    static const System<T> s = read_state<T>(file);
+    steps<Paper, T>(st, s, Scheme::velocity_verlet, 1000);
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("SpatialSort/" + name).c_str(), [file](benchmark::State& st) {
+    static const System<T> s = read_state<T>(file);
+    spatial_sort<T>(st, s);
   })->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark(("ListBuild/" + name).c_str(), [file](benchmark::State& st) {
     static const System<T> s = read_state<T>(file);
@@ -202,15 +208,16 @@ void register_all(const std::string& packing, const std::string& small) {
   benchmark::RegisterBenchmark("Schemes/two_spheres/rk4_events",
                                [](benchmark::State& st) { steps<Paper, double>(st, pair, Scheme::rk4_events); });
   if (small.empty()) return;
-  // The tiles in their own order (each tile's particles together), and the
-  // same systems shuffled or sorted along a Z-order curve.
-  for (const char* how : {"tiles", "shuffled", "morton"})
+  // The tiles in their own order (each tile's particles together), the same
+  // systems shuffled (as a generated packing), and shuffled then sorted in
+  // space every 1000 steps ([pair_search] sort_every = 1000).
+  for (const std::string how : {"tiles", "tiles+sorted", "shuffled", "shuffled+sorted"})
     for (int n = 1; n <= 5; ++n) {
-      const std::string name = "Scaling/" + std::string(how) + "/" + std::to_string(n * n * n) + "x";
+      const std::string name = "Scaling/" + how + "/" + std::to_string(n * n * n) + "x";
       benchmark::RegisterBenchmark(name.c_str(), [small, n, how](benchmark::State& st) {
         const System<double> tiles = tiled(read_state<double>(small), n);
-        if (std::string(how) == "tiles") steps<Paper, double>(st, tiles);
-        else steps<Paper, double>(st, reordered(tiles, how));
+        const std::size_t sort_every = how.ends_with("+sorted") ? 1000 : 0;
+        steps<Paper, double>(st, how.starts_with("tiles") ? tiles : shuffled(tiles), Scheme::velocity_verlet, sort_every);
       })->Unit(benchmark::kMillisecond);
     }
 }
