@@ -217,7 +217,8 @@ void register_all(const std::string& packing, const std::string& small) {
       benchmark::RegisterBenchmark(name.c_str(), [small, n, how](benchmark::State& st) {
         const System<double> tiles = tiled(read_state<double>(small), n);
         const std::size_t sort_every = how.ends_with("+sorted") ? 1000 : 0;
-        steps<Paper, double>(st, how.starts_with("tiles") ? tiles : shuffled(tiles), Scheme::velocity_verlet, sort_every);
+        if (how.starts_with("tiles")) steps<Paper, double>(st, tiles, Scheme::velocity_verlet, sort_every);
+        else steps<Paper, double>(st, shuffled(tiles), Scheme::velocity_verlet, sort_every);  // no copy of tiles kept
       })->Unit(benchmark::kMillisecond);
     }
 }

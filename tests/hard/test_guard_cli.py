@@ -124,6 +124,20 @@ class MemoryRefusal(unittest.TestCase):
             self.assertIn("GB available: refused before it starts", run.stderr)
             self.assertEqual(os.listdir(folder), ["huge.toml"])
 
+    def test_a_scene_that_sorts_in_space_is_estimated_with_the_sort(self):
+        # 2e9 x (392 + 64) B = 912 GB: the sort's ids, keys and scratch (protocol/memory_estimate.hpp)
+        with tempfile.TemporaryDirectory() as folder:
+            scene = os.path.join(folder, "huge.toml")
+            text = VIOLENT_SCENE.replace("{precision}", "double").replace("count = 30", "count = 2000000000")
+            with open(scene, "w") as f:
+                f.write(text.replace("[[stages]]", "[pair_search]\nsort_every = 1000\n[[stages]]", 1))
+            run = subprocess.run([VERIDEM, "run", scene, "-o", os.path.join(folder, "huge.h5"), "-q"],
+                                 capture_output=True, text=True, timeout=60)
+            self.assertNotEqual(run.returncode, 0)
+            self.assertIn(": a run of 2000000000 particles in double needs about 912 GB (392 bytes per particle in double, "
+                          "64 more to sort in space", run.stderr)
+            self.assertEqual(os.listdir(folder), ["huge.toml"])
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])
