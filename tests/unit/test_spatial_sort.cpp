@@ -1,7 +1,7 @@
 // Sorting the particles in space (partition/spatial_sort.hpp, [pair_search]
 // sort_every): the Z-order code against a bit-by-bit interleave, a sort
 // moves every particle with its id and force and changes no value, the
-// slots end in Z-order, and a sorting run is the unsorted run bit for bit
+// list is rebuilt for the new slots, the slots end in Z-order, and a sorting run is the unsorted run bit for bit
 // whenever the order of the force sums cannot matter.
 //
 // That last test is exact, not a tolerance: a sort changes only which slot
@@ -19,6 +19,7 @@
 #include "veridem/contact/model_parameters.hpp"
 #include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
+#include "veridem/partition/all_pairs.hpp"
 #include "veridem/partition/spatial_sort.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/initial_state.hpp"
@@ -30,6 +31,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace veridem {
@@ -106,6 +109,39 @@ TEST(SpatialSort, MovesEveryParticleWithItsIdAndItsForce) {
   expect_same_state(in_id_order(sim.system()), before, "after the sort");
   const std::vector<Vec3<double>> force_after = forces_by_id(sim);
   for (std::size_t i = 0; i < force_after.size(); ++i) EXPECT_TRUE(force_after[i] == force_before[i]) << "force of particle " << i;
+}
+
+// The contacts after a sort: the list is built for the new slots, so it
+// finds the all-pairs contact set of the sorted system, which is the
+// unsorted system's contact set under the ids.  Observers that run right
+// after a sorting step (snapshots, the force balance) read this list.
+TEST(SpatialSort, LeavesAListOfTheNewSlots) {
+  System<double> squeezed = testing::fast_gas<double>(400, 6);  // at volume fraction 0.3, squeezed to 0.6
+  const double factor = std::cbrt(0.5);
+  squeezed.box.reference_edges *= factor;
+  for (auto& x : squeezed.particles.position) x *= factor;
+  Simulation<Paper, double> sim = paper_simulation(squeezed);
+  const auto contacts_by_id = [&] {
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    const Particles<double>& p = sim.system().particles;
+    sim.cells().for_each_overlapping_pair(sim.system(), [&](std::size_t i, std::size_t j, const Vec3<double>&) {
+      pairs.emplace_back(std::min(p.id_of(i), p.id_of(j)), std::max(p.id_of(i), p.id_of(j)));
+    });
+    std::sort(pairs.begin(), pairs.end());
+    return pairs;
+  };
+  const auto before = contacts_by_id();
+  ASSERT_GT(before.size(), 100u) << "too few contacts to test anything";
+  sim.sort_spatially();
+  std::vector<std::tuple<std::size_t, std::size_t, Vec3<double>>> listed, all;
+  sim.cells().for_each_overlapping_pair(sim.system(), [&](std::size_t i, std::size_t j, const Vec3<double>& l) {
+    listed.emplace_back(i, j, l);
+  });
+  for_each_overlapping_pair_all_pairs(sim.system(), [&](std::size_t i, std::size_t j, const Vec3<double>& l) {
+    all.emplace_back(i, j, l);
+  });
+  EXPECT_TRUE(listed == all) << "the list after a sort is not the all-pairs search of the sorted slots";
+  EXPECT_EQ(contacts_by_id(), before);
 }
 
 // The slots in Z-order of cells r_max + s/2 wide (s the list's skin), as

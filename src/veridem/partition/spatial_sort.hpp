@@ -1,5 +1,5 @@
 // Sorting the particles in space ([pair_search] sort_every, docs/model.md,
-// "Pair search").
+// "Sorting in space").
 //
 // A packing made from a random gas stores its particles in random order,
 // so a particle's contact partners lie anywhere in memory and, once the
