@@ -19,7 +19,7 @@ veridem_moduli_test(hessian_tests test_lattice.cpp test_hessian_route.cpp test_p
 set(VERIDEM_PACKING_FILE ${CMAKE_CURRENT_BINARY_DIR}/packing-128.h5)
 add_test(NAME moduli_packing COMMAND veridem run ${CMAKE_CURRENT_SOURCE_DIR}/packing-128.toml -o ${VERIDEM_PACKING_FILE} -q)
 set_tests_properties(moduli_packing PROPERTIES FIXTURES_SETUP moduli_packing LABELS default)
-add_executable(probe_tests test_probe_route.cpp test_probe_contacts.cpp test_fire.cpp)
+add_executable(probe_tests test_probe_route.cpp test_probe_contacts.cpp test_fire.cpp test_sorted_probe.cpp)
 target_include_directories(probe_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(probe_tests PRIVATE VERIDEM_PACKING_FILE="${VERIDEM_PACKING_FILE}")
 target_link_libraries(probe_tests PRIVATE veridem_core veridem_reference GTest::gtest_main)

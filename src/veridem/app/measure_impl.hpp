@@ -80,12 +80,15 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
   return r;
 }
 
-template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const ProbeSpec& defaults) {
+// The options given, else the scene's [probes]; the relaxations sort in space
+// every `sort_every` steps as the scene's stages did ([pair_search]).
+template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const ProbeSpec& defaults, std::size_t sort_every) {
   return {decimal_option<T>(given_or(q.amplitude, defaults.amplitude.decimal), "--amplitude"),
           {decimal_option<T>(given_or(q.unbalanced_force, defaults.unbalanced_force.decimal), "--unbalanced-force"),
            decimal_option<T>(given_or(q.max_duration, defaults.max_duration.decimal), "--max-duration"),
            q.relaxation.empty() ? relaxation_method(defaults.relaxation, "[probes] relaxation")
-                                : relaxation_method(q.relaxation, "--relaxation")}};
+                                : relaxation_method(q.relaxation, "--relaxation")},
+          sort_every};
 }
 
 // An ideal lattice of the paper's spheres and contacts (<r> = 1 mm).
@@ -107,7 +110,7 @@ template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
                                          : cubic_lattice(kind, q.cells, radius, overlap * 2 * radius, density);
   ModuliInput<Paper, T> in{prestrained_lattice(std::move(lattice), Vec3<T>(-shear, T(0), shear)),
                            make_params<Paper>(k, gamma, gamma_b), contact_duration(reduced_mass(m, m), k, gamma) / 50,
-                           k / (2 * radius), probe_settings<T>(q, ProbeSpec{})};
+                           k / (2 * radius), probe_settings<T>(q, ProbeSpec{}, 0)};
   ModuliReport r = measure(in, q.route, q.ldlt_only);
   r.source = q.lattice + " lattice, overlap " + q.overlap + " of the diameter, " + std::to_string(q.cells) +
              (q.lattice == "hcp" ? "^3 orthorhombic cells" : "^3 cubes");
@@ -124,7 +127,7 @@ template <class T> ModuliReport measure_state(const ModuliRequest& q) {
   const std::string stage = q.stage.empty() ? stage_names(file).back() : q.stage;
   System<T> system = read_state<T>(file, stage);  // the box at rest
   return with_model(scene.model_index, [&]<class M>() {
-    ModuliInput<M, T> in{std::move(system), model_params<M, T>(scene), dt, k_star, probe_settings<T>(q, scene.probes)};
+    ModuliInput<M, T> in{std::move(system), model_params<M, T>(scene), dt, k_star, probe_settings<T>(q, scene.probes, scene.sort_every)};
     ModuliReport r = measure(in, q.route, q.ldlt_only);
     r.source = q.state_file + ", stage " + stage;
     return r;

@@ -55,6 +55,10 @@ template <class Model, class T> class Simulation {
   std::size_t sort_every() const { return sort_.every(); }
   // Sorts them now (what a due sort does after a step).
   void sort_spatially();
+  // Starts again from `system` (at rest or not) with the same params, dt,
+  // scheme and sort interval; the sort count restarts.  What a FIRE
+  // relaxation hands back (relax/relax_to_equilibrium.hpp).
+  void restart_from(System<T> system);
   // Applies a strain step instantly (an affine jump, used by probes).
   void apply_strain(const Vec3<T>& strain);
 
@@ -208,8 +212,13 @@ template <class Model, class T> void Simulation<Model, T>::step() {
 // After a sort the slots hold other particles: the list is built anew.
 template <class Model, class T> void Simulation<Model, T>::sort_spatially() {
   refuse_sorting_unless_velocity_verlet();
-  sort_.sort(s_, force_, static_cast<double>(r_max_ + cells_.skin() / 2));
-  cells_.build(s_, r_max_, cells_.skin());
+  sort_and_rebuild(sort_, s_, force_, cells_, r_max_);
+}
+
+template <class Model, class T> void Simulation<Model, T>::restart_from(System<T> system) {
+  const std::size_t every = sort_.every();
+  *this = Simulation(std::move(system), p_, dt_, scheme_);
+  sort_.set_every(every);
 }
 
 template <class Model, class T> void Simulation<Model, T>::sort_spatially_every(std::size_t steps) {

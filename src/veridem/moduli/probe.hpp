@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <iterator>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,7 @@ namespace veridem {
 template <class T> struct ProbeSettings {
   T amplitude;                           // e, compression positive (e < 0 probes in extension)
   EquilibriumCriterion<T> equilibrium;   // for the base state and each probe
+  std::size_t sort_every = 0;            // the relaxations sort in space as the scene's stages do ([pair_search])
 };
 
 template <class T> struct ModeProbe {
@@ -49,9 +51,12 @@ template <class Model, class T> Mat3<T> static_stress(const Simulation<Model, T>
   return contact_sums<Model>(sim.system(), sim.cells(), sim.params()).stress;
 }
 
-// The contacts (i < j) of the current configuration, sorted.
+// The contacts (i < j) of the current configuration by particle id (a
+// relaxation that sorts in space moves particles between slots), sorted.
 template <class Model, class T> std::vector<std::pair<std::size_t, std::size_t>> sorted_contacts(const Simulation<Model, T>& sim) {
   auto pairs = contact_pairs<Model>(sim.system(), sim.cells(), sim.params());
+  const Particles<T>& p = sim.system().particles;
+  for (auto& [i, j] : pairs) std::tie(i, j) = std::minmax(p.id_of(i), p.id_of(j));
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }
@@ -68,6 +73,7 @@ ProbeResult<T> probe_moduli(const System<T>& start, const typename Model::templa
                             const ProbeSettings<T>& settings) {
   ProbeResult<T> result;
   Simulation<Model, T> base(start, params, dt);
+  base.sort_spatially_every(settings.sort_every);
   base.set_strain_rate(Vec3<T>::Zero());
   result.base_relaxation = relax_to_equilibrium(base, settings.equilibrium);
   result.base = base.system();
@@ -76,6 +82,7 @@ ProbeResult<T> probe_moduli(const System<T>& start, const typename Model::templa
   result.base_contacts = base_pairs.size();
   for (ProbeMode mode : probe_modes) {
     Simulation<Model, T> probe(result.base, params, dt);
+    probe.sort_spatially_every(settings.sort_every);
     probe.apply_strain(-settings.amplitude * probe_direction<T>(mode));  // box strain is tension positive
     ModeProbe<T>& m = result.modes[static_cast<int>(mode)];
     m.relaxation = relax_to_equilibrium(probe, settings.equilibrium);

@@ -20,6 +20,7 @@
 // first sort allocates.
 #pragma once
 
+#include "veridem/partition/cell_list.hpp"
 #include "veridem/space/particles.hpp"
 
 #include <algorithm>
@@ -111,5 +112,14 @@ template <class T> class SpatialSort {
   std::vector<T> scalars_;
   std::vector<std::size_t> ids_;
 };
+
+// Sorts s (and `force` with it) into the Z-order of cells r_max + skin/2
+// wide, and builds the neighbour list anew: its slots now hold other
+// particles.  What a due sort does in every dynamics (the simulation, FIRE).
+template <class T>
+void sort_and_rebuild(SpatialSort<T>& sort, System<T>& s, std::vector<Vec3<T>>& force, CellList<T>& cells, const T& r_max) {
+  sort.sort(s, force, static_cast<double>(r_max + cells.skin() / 2));
+  cells.build(s, r_max, cells.skin());
+}
 
 }  // namespace veridem

@@ -43,7 +43,8 @@ StagedRun<T> run_stages(const Scene& scene, Progress& progress, const Checkpoint
   sim.sort_spatially_every(scene.sort_every);
   const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
                                 {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),
-                                 relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")}};
+                                 relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")},
+                                scene.sort_every};
   StagedRun<T> out{{}, resumed ? resumed->dt : start->dt, resumed ? resumed->k_star : start->k_star};
   std::size_t i = 0;
   if (resumed) {

@@ -23,9 +23,14 @@
 // only add damping and vanish at rest, so the static state is the same.
 // Velocities start from the state's (zero in the paper; tiny for a relaxed
 // state or a strain jump from one).
+//
+// A scene that sorts its particles in space ([pair_search] sort_every)
+// sorts them here too, after every that many FIRE steps
+// (partition/spatial_sort.hpp).
 #pragma once
 
 #include "veridem/contact/forces.hpp"
+#include "veridem/partition/spatial_sort.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,11 +45,15 @@ template <class Model, class T> class Fire {
 
   // Relaxes at fixed box (the strain rate is set to zero); dt is the scene's step.
   Fire(System<T> system, Params params, const T& dt)
-      : s_(std::move(system)), p_(std::move(params)), dt_(dt), dt_max_(10 * dt), alpha_(alpha_start()) {
+      : s_(std::move(system)), p_(std::move(params)), dt_(dt), dt_max_(10 * dt), alpha_(alpha_start()),
+        r_max_(*std::max_element(s_.particles.radius.begin(), s_.particles.radius.end())) {
     s_.box.strain_rate.setZero();
-    cells_.build(s_, *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end()));
+    cells_.build(s_, r_max_);
     compute_forces<Model>(s_, cells_, p_, force_);
   }
+
+  // Sorts the particles in space after every `steps` steps from now on, 0: never.
+  void sort_spatially_every(std::size_t steps) { sort_.set_every(steps); }
 
   void step() {
     using std::sqrt;
@@ -82,6 +91,7 @@ template <class Model, class T> class Fire {
       alpha_ = alpha_start();
       downhill_ = 0;
     }
+    if (sort_.count_step()) sort_and_rebuild(sort_, s_, force_, cells_, r_max_);
   }
 
   const System<T>& system() const { return s_; }
@@ -106,10 +116,11 @@ template <class Model, class T> class Fire {
 
   System<T> s_;
   Params p_;
-  T dt_, dt_max_, alpha_;
+  T dt_, dt_max_, alpha_, r_max_;
   std::size_t downhill_ = 0;  // steps with P > 0 since the last P <= 0
   CellList<T> cells_;
   std::vector<Vec3<T>> force_;
+  SpatialSort<T> sort_;
 };
 
 }  // namespace veridem

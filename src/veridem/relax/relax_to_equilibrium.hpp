@@ -81,10 +81,9 @@ RelaxationOutcome relax_to_equilibrium(Simulation<Model, T>& sim, const Equilibr
   const std::size_t max_steps = static_cast<std::size_t>(ceil(criterion.max_duration / sim.dt()));
   if (criterion.method == RelaxationMethod::damped) return detail::relax<Model>(sim, criterion, max_steps);
   Fire<Model, T> fire(sim.system(), sim.params(), sim.dt());
+  fire.sort_spatially_every(sim.sort_every());
   const RelaxationOutcome out = detail::relax<Model>(fire, criterion, max_steps);
-  const std::size_t sort_every = sim.sort_every();
-  sim = Simulation<Model, T>(fire.system(), sim.params(), sim.dt(), sim.scheme());
-  sim.sort_spatially_every(sort_every);
+  sim.restart_from(fire.system());
   return out;
 }
 
