@@ -1,6 +1,7 @@
 // What a moduli measurement costs on the paper's scale: a full probe (both
-// strain steps and both relaxations, FIRE) and the Hessian route, in double
-// and bin50, on one relaxed random packing.
+// strain steps and both relaxations, FIRE; also from the state sorted in
+// space and sorting every 1000 steps) and the Hessian route, in double and bin50, on one relaxed random
+// packing.
 //
 //   build/bin/bench_moduli PACKING.h5 [benchmark flags]
 //
@@ -59,12 +60,26 @@ const System<double>& relaxed(const std::string& file) {
   return s;
 }
 
-// Both probes of an already relaxed state; counts the relaxation steps.
-void probe(benchmark::State& state, const std::string& file) {
-  const System<double>& s = relaxed(file);
+// The relaxed packing sorted once in space, as a run that sorts hands it
+// to its probes (not timed).
+const System<double>& relaxed_and_sorted(const std::string& file) {
+  static const System<double> s = [&] {
+    Simulation<Paper, double> sim(relaxed(file), paper_params<double>(), paper_dt(relaxed(file)));
+    sim.sort_spatially();
+    return sim.system();
+  }();
+  return s;
+}
+
+// Both probes of an already relaxed state, sorting in space every
+// `sort_every` steps of each relaxation (0: never; [pair_search]); counts the
+// relaxation steps.
+void probe(benchmark::State& state, const System<double>& s, std::size_t sort_every) {
   const double dt = paper_dt(s);
+  ProbeSettings<double> settings = fire_probe<double>();
+  settings.sort_every = sort_every;
   ProbeResult<double> p;
-  for (auto _ : state) p = probe_moduli<Paper>(s, paper_params<double>(), dt, fire_probe<double>());
+  for (auto _ : state) p = probe_moduli<Paper>(s, paper_params<double>(), dt, settings);
   if (!p.relaxed()) state.SkipWithError("a probe did not relax");
   state.counters["particles"] = double(s.particles.size());
   state.counters["base_steps"] = double(p.base_relaxation.steps);
@@ -90,7 +105,12 @@ template <class T> void hessian(benchmark::State& state, const std::string& file
 }
 
 void register_all(const std::string& file) {
-  benchmark::RegisterBenchmark("Probe/double/fire", [file](benchmark::State& st) { probe(st, file); })
+  benchmark::RegisterBenchmark("Probe/double/fire", [file](benchmark::State& st) { probe(st, relaxed(file), 0); })
+      ->Unit(benchmark::kSecond)
+      ->Iterations(1);
+  benchmark::RegisterBenchmark("Probe/double/fire/sorted", [file](benchmark::State& st) {
+    probe(st, relaxed_and_sorted(file), 1000);
+  })
       ->Unit(benchmark::kSecond)
       ->Iterations(1);
   benchmark::RegisterBenchmark("Hessian/double", [file](benchmark::State& st) { hessian<double>(st, file); })
