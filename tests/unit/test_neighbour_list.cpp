@@ -12,7 +12,6 @@
 #include "veridem/contact/forces.hpp"
 #include "veridem/contact/law_registry.hpp"
 #include "veridem/contact/model_parameters.hpp"
-#include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/partition/all_pairs.hpp"
 #include "veridem/protocol/compiled_models.hpp"
@@ -61,8 +60,7 @@ struct RunResult {
 // go wrong somewhere, or the run would not test the rebuilds.
 template <class T> RunResult run_and_compare(const Vec3<T>& direction, const T& strain, int steps) {
   const System<T> s0 = testing::fast_gas<T>(200, 7);
-  const T m_min = sphere_volume(T(5) / 10000) * 2000;
-  const T dt = contact_duration(reduced_mass(m_min, m_min), T(100000000), T(1)) / 50;
+  const T dt = testing::fast_gas_dt<T>();
   Simulation<Paper, T> sim(s0, make_params<Paper>(T(100000000), T(1), T(1) / 10), dt);
   sim.set_strain_rate(direction * (strain / (steps * dt)));
   CellList<T> stale;

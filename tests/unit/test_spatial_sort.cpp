@@ -17,7 +17,6 @@
 // without sorting, in any precision.
 #include "veridem/contact/law_registry.hpp"
 #include "veridem/contact/model_parameters.hpp"
-#include "veridem/contact/pair_timescales.hpp"
 #include "veridem/integrate/velocity_verlet.hpp"
 #include "veridem/partition/all_pairs.hpp"
 #include "veridem/partition/spatial_sort.hpp"
@@ -63,13 +62,8 @@ TEST(MortonCode, ExtremesOfTheTwentyOneBits) {
   EXPECT_EQ(detail::morton_code(0, 0, 1), 4u);
 }
 
-template <class T> T paper_dt() {
-  const T m_min = sphere_volume(T(5) / 10000) * 2000;
-  return contact_duration(reduced_mass(m_min, m_min), T(100000000), T(1)) / 50;
-}
-
 template <class T> Simulation<Paper, T> paper_simulation(const System<T>& s) {
-  return Simulation<Paper, T>(s, make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
+  return Simulation<Paper, T>(s, make_params<Paper>(T(100000000), T(1), T(1) / 10), testing::fast_gas_dt<T>());
 }
 
 template <class T> void expect_same_state(const System<T>& a, const System<T>& b, const std::string& when) {
@@ -180,31 +174,9 @@ TEST(SpatialSort, IsDueAfterEveryNSteps) {
 
 TEST(SpatialSort, IsRefusedForTheEventScheme) {
   const System<double> gas = testing::fast_gas<double>(100, 5);
-  Simulation<Paper, double> sim(gas, make_params<Paper>(1e8, 1.0, 0.1), paper_dt<double>(), Scheme::rk4_events);
+  Simulation<Paper, double> sim(gas, make_params<Paper>(1e8, 1.0, 0.1), testing::fast_gas_dt<double>(), Scheme::rk4_events);
   EXPECT_THROW(sim.sort_spatially_every(10), std::invalid_argument);
   EXPECT_NO_THROW(sim.sort_spatially_every(0));
-}
-
-// A dilute gas at volume fraction 0.02: 300 spheres of the paper's radii
-// (0.5 .. 1.5 mm), velocity components up to 100 m/s.
-template <class T> System<T> dilute_gas() {
-  RandomStream random(11);
-  System<T> s;
-  const T r_min = T(5) / 10000, r_max = 3 * r_min;
-  T solid = 0;
-  for (int i = 0; i < 300; ++i) {
-    s.particles.radius.push_back(r_min + T(random.uniform()) * (r_max - r_min));
-    solid += sphere_volume(s.particles.radius.back());
-  }
-  using std::cbrt;
-  const T edge = cbrt(solid * 50);
-  s.box.reference_edges = Vec3<T>(edge, edge, edge);
-  s.particles.position.assign(300, Vec3<T>::Zero());
-  s.particles.velocity.assign(300, Vec3<T>::Zero());
-  set_masses(s.particles, T(2000));
-  randomise_positions(s, random);
-  randomise_velocities(s, random, T(100));
-  return s;
 }
 
 template <class T> std::size_t most_contacts_of_a_particle(const Simulation<Paper, T>& sim, std::size_t& contacts) {
@@ -218,7 +190,7 @@ template <class T> std::size_t most_contacts_of_a_particle(const Simulation<Pape
 }
 
 template <class T> void sorting_changes_no_bit_without_competing_contacts() {
-  const System<T> gas = dilute_gas<T>();
+  const System<T> gas = testing::fast_gas<T>(300, 11, 1, 50);  // volume fraction 0.02
   Simulation<Paper, T> plain = paper_simulation(gas), sorted = paper_simulation(gas);
   sorted.sort_spatially_every(13);
   const Vec3<T> shear(T(200), T(0), T(-200));  // pure shear [1/s]: particles cross and re-sort

@@ -27,7 +27,6 @@
 // with a spatial sort every 10 steps allocate no more.
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/contact/model_parameters.hpp"
-#include "veridem/contact/pair_timescales.hpp"
 #include "veridem/protocol/initial_state.hpp"
 #include "veridem/relax/fire.hpp"
 #include "support/fast_gas.hpp"
@@ -122,11 +121,6 @@ template <class T> System<T> squeezed_gas() {
   return s;
 }
 
-template <class T> T paper_dt() {
-  const T m_min = sphere_volume(T(5) / 10000) * 2000;
-  return contact_duration(reduced_mass(m_min, m_min), T(100000000), T(1)) / 50;
-}
-
 // The counter is in effect: without it, a count of zero would prove nothing.
 TEST(StepAllocations, TheCounterSeesAnAllocation) {
   std::vector<int>* made = nullptr;
@@ -169,7 +163,7 @@ template <class Stepper, class Step> void expect_allocations_only_when_the_list_
 
 TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomInTimeSteps) {
   using T = TypeParam;
-  Simulation<Paper, T> sim(testing::fast_gas<T>(150, 11), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
+  Simulation<Paper, T> sim(testing::fast_gas<T>(150, 11), make_params<Paper>(T(100000000), T(1), T(1) / 10), testing::fast_gas_dt<T>());
   sim.set_strain_rate(Vec3<T>(-5000, 0, 5000));
   first_exp_of_the_process<T>();
   expect_allocations_only_when_the_list_outgrows_its_room(sim, [&] { sim.step(); });
@@ -180,7 +174,7 @@ TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomInTimeSteps) {
 // rebuild that follows it, reuses them.
 TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomWhileSorting) {
   using T = TypeParam;
-  Simulation<Paper, T> sim(testing::fast_gas<T>(150, 11), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
+  Simulation<Paper, T> sim(testing::fast_gas<T>(150, 11), make_params<Paper>(T(100000000), T(1), T(1) / 10), testing::fast_gas_dt<T>());
   sim.set_strain_rate(Vec3<T>(-5000, 0, 5000));
   sim.sort_spatially();
   sim.sort_spatially_every(10);
@@ -190,7 +184,7 @@ TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomWhileSorting) {
 
 TYPED_TEST(StepAllocations, OnlyWhenTheListOutgrowsItsRoomInFireSteps) {
   using T = TypeParam;
-  Fire<Paper, T> fire(squeezed_gas<T>(), make_params<Paper>(T(100000000), T(1), T(1) / 10), paper_dt<T>());
+  Fire<Paper, T> fire(squeezed_gas<T>(), make_params<Paper>(T(100000000), T(1), T(1) / 10), testing::fast_gas_dt<T>());
   first_exp_of_the_process<T>();
   expect_allocations_only_when_the_list_outgrows_its_room(fire, [&] { fire.step(); });
 }
