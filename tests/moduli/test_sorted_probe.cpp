@@ -37,9 +37,7 @@ class SortedProbe : public ::testing::TestWithParam<RelaxationMethod> {};
 // Sorting changes only the order of the force sums, so both relaxations
 // reach the static state within the criterion, and the moduli differ by at
 // most 4 tau |sigma| / e (test_fire_vs_damped.cpp derives this bound for
-// two relaxations of the same state).  The contacts opened and closed are
-// compared by id: counted by slot, a sorted probe would find most contacts
-// changed.
+// two relaxations of the same state).
 TEST_P(SortedProbe, GivesTheModuliAndContactChangesOfAnUnsortedOne) {
   const double e = 1e-6, tau = 1e-10;
   const std::size_t every = 7;  // several sorts in each relaxation
@@ -69,8 +67,12 @@ TEST_P(SortedProbe, GivesTheModuliAndContactChangesOfAnUnsortedOne) {
 
 // From the fixture packing itself the base is relaxed already (no step, so
 // no sort): the probes start from the same slots sorted or not, and would
-// give bit-identical moduli unless the probes' own relaxations sorted.
-TEST_P(SortedProbe, SortsInTheProbesRelaxationsToo) {
+// give bit-identical moduli unless the probes' own relaxations sorted.  Here
+// the base's contacts are listed in generation order and a sorted probe's
+// in Z-order, so they must be compared by particle id: by slot, most
+// contacts would count as opened and as closed.  (In the test above both
+// are in Z-order, which a probe's small strain hardly changes.)
+TEST_P(SortedProbe, SortsInTheProbesRelaxationsTooAndComparesContactsById) {
   const ProbeResult<double> plain = probe(testing::fixture_packing(), GetParam(), 0),
                             sorted = probe(testing::fixture_packing(), GetParam(), 7);
   ASSERT_EQ(sorted.base_relaxation.steps, 0u) << "the claim needs a base that takes no step";
@@ -78,6 +80,10 @@ TEST_P(SortedProbe, SortsInTheProbesRelaxationsToo) {
   const bool same = plain.moduli.B == sorted.moduli.B && plain.moduli.A1 == sorted.moduli.A1 &&
                     plain.moduli.A2 == sorted.moduli.A2 && plain.moduli.G == sorted.moduli.G;
   EXPECT_FALSE(same) << "the probes' relaxations did not sort";
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(sorted.modes[k].opened, plain.modes[k].opened) << "mode " << k;
+    EXPECT_EQ(sorted.modes[k].closed, plain.modes[k].closed) << "mode " << k;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothMethods, SortedProbe, ::testing::Values(RelaxationMethod::damped, RelaxationMethod::fire),

@@ -22,6 +22,7 @@
 #include "veridem/partition/spatial_sort.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 #include "veridem/protocol/initial_state.hpp"
+#include "veridem/relax/relax_to_equilibrium.hpp"
 #include "support/fast_gas.hpp"
 
 #include <gtest/gtest.h>
@@ -170,6 +171,21 @@ TEST(SpatialSort, IsDueAfterEveryNSteps) {
   EXPECT_EQ(sim.motion().steps_since_sort, 0u);
   sim.step();
   EXPECT_EQ(sim.motion().steps_since_sort, 1u);
+}
+
+// A simulation started again from another state (what a FIRE relaxation
+// hands back, relax/relax_to_equilibrium.hpp) keeps its sort interval; the
+// count restarts with the state.
+TEST(SpatialSort, IntervalOutlivesARestartAndAFireRelaxation) {
+  Simulation<Paper, double> sim = paper_simulation(testing::fast_gas<double>(100, 5));
+  sim.sort_spatially_every(5);
+  for (int n = 0; n < 3; ++n) sim.step();
+  sim.restart_from(testing::fast_gas<double>(100, 6));
+  EXPECT_EQ(sim.sort_every(), 5u);
+  EXPECT_EQ(sim.motion().steps_since_sort, 0u) << "a new state counts from its start";
+  const double dt = testing::fast_gas_dt<double>();
+  relax_to_equilibrium(sim, EquilibriumCriterion<double>{1e-9, 100 * dt, RelaxationMethod::fire});
+  EXPECT_EQ(sim.sort_every(), 5u) << "lost in the FIRE relaxation";
 }
 
 TEST(SpatialSort, IsRefusedForTheEventScheme) {
