@@ -19,6 +19,8 @@
 #include "veridem/io/state_reader.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 
+#include "paper_time_step.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -35,11 +37,7 @@ template <class T> typename Paper::template Params<T> paper_params() {
   return make_params<Paper>(T(100000000), T(1), T(1) / 10);
 }
 
-// dt = t_c / 50 of the two smallest spheres, as in the paper.
-template <class T> T paper_dt(const System<T>& s) {
-  const T m = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
-  return contact_duration(reduced_mass(m, m), T(100000000), T(1)) / 50;
-}
+using bench::paper_dt;
 
 // The probe settings of the paper's scenes with FIRE: e = 1e-6, tau = 1e-9.
 template <class T> ProbeSettings<T> fire_probe() {

@@ -19,6 +19,8 @@
 #include "veridem/protocol/collision_setup.hpp"
 #include "veridem/protocol/compiled_models.hpp"
 
+#include "paper_time_step.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -36,10 +38,7 @@ using Spring = SpringModel;
 using SpringDashpot = SpringDashpotModel;
 using Paper = PaperModel;
 
-template <class T> T paper_dt(const System<T>& s) {
-  const T m = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
-  return contact_duration(reduced_mass(m, m), T(100000000), T(1)) / 50;
-}
+using bench::paper_dt;
 
 // Steps the model on s; reports particle-steps per second and rebuilds
 // (and, for the event scheme, substeps per step).  sort_every > 0: the
