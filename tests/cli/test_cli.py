@@ -190,6 +190,35 @@ class Run(unittest.TestCase):
                     np.testing.assert_array_equal(a[f"stages/{stage}/state/{name}"][()], b[f"stages/{stage}/state/{name}"][()])
             self.assertFalse(np.array_equal(a["stages/4_relax/state/position"][()], b["stages/4_relax/state/position"][()]),
                              "identical positions: the run never sorted, or no particle ever touched two")
+        self.check_moduli_of_a_stored_state_sort_as_its_scene_says(self.path("plain.h5"))
+
+    def check_moduli_of_a_stored_state_sort_as_its_scene_says(self, plain):
+        # `veridem moduli` on a stored state probes with the stored scene's
+        # [pair_search]: the same state with sort_every = 7 written into its
+        # scene gives other bits (its relaxations sorted, so their sums ran in
+        # another order) but the same moduli within
+        # 4 tau |sigma| / e (two relaxations of one state, docs/verification.md)
+        # and the same contacts opened and closed (compared by id).
+        sorting = self.path("plain-sorting.h5")
+        with h5py.File(plain, "r") as f, h5py.File(sorting, "w") as g:
+            for name in f:
+                f.copy(name, g)
+            for key, value in f.attrs.items():
+                g.attrs[key] = value
+            scene = f["scene"][()].decode()
+            del g["scene"]
+            g["scene"] = scene.replace("[[stages]]", "[pair_search]\nsort_every = 7\n[[stages]]", 1)
+            stress = f["stages/4_relax/series/stress"][-1]
+        a = json.loads(veridem("moduli", plain, "--json").stdout)
+        b = json.loads(veridem("moduli", sorting, "--json").stdout)
+        self.assertTrue(a["relaxed"] and b["relaxed"])
+        tolerance = 4 * a["unbalanced_force"] * np.linalg.norm(stress) / (a["amplitude"] * a["k_star"])
+        self.assertNotEqual([a[m] for m in ("B", "A1", "A2", "G")], [b[m] for m in ("B", "A1", "A2", "G")],
+                            "the same bits: the probes did not sort")
+        for m in ("B", "A1", "A2", "G"):
+            self.assertLessEqual(abs(a[m] - b[m]), tolerance, m)
+        self.assertEqual(a["contacts_opened"], b["contacts_opened"])
+        self.assertEqual(a["contacts_closed"], b["contacts_closed"])
 
     def test_quad_state_is_stored_exactly(self):
         scene = self.write_scene(SMALL_SCENE.format(precision="float128"))
