@@ -1,7 +1,7 @@
 // What a moduli measurement costs on the paper's scale: a full probe (both
 // strain steps and both relaxations, FIRE; also from the state sorted in
-// space and sorting every 1000 steps) and the Hessian route, in double and bin50, on one relaxed random
-// packing.
+// space and sorting every 1000 steps) and the Hessian route, in double and
+// bin50, on one relaxed random packing.
 //
 //   build/bin/bench_moduli PACKING.h5 [benchmark flags]
 //
@@ -62,7 +62,8 @@ const System<double>& relaxed(const std::string& file) {
 // to its probes (not timed).
 const System<double>& relaxed_and_sorted(const std::string& file) {
   static const System<double> s = [&] {
-    Simulation<Paper, double> sim(relaxed(file), paper_params<double>(), paper_dt(relaxed(file)));
+    const System<double>& unsorted = relaxed(file);
+    Simulation<Paper, double> sim(unsorted, paper_params<double>(), paper_dt(unsorted));
     sim.sort_spatially();
     return sim.system();
   }();

@@ -1,7 +1,8 @@
 // Sorting the particles in space (partition/spatial_sort.hpp, [pair_search]
 // sort_every): the Z-order code against a bit-by-bit interleave, a sort
 // moves every particle with its id and force and changes no value, the
-// list is rebuilt for the new slots, the slots end in Z-order, and a sorting run is the unsorted run bit for bit
+// list is rebuilt for the new slots, the slots end in Z-order, the interval
+// outlives a restart, and a sorting run is the unsorted run bit for bit
 // whenever the order of the force sums cannot matter.
 //
 // That last test is exact, not a tolerance: a sort changes only which slot
