@@ -73,7 +73,7 @@ void steps(benchmark::State& state, const System<T>& s, Scheme scheme = Scheme::
 // share only when it runs that many steps).
 template <class T> void list_build(benchmark::State& state, const System<T>& s) {
   CellList<T> cells;
-  const T r_max = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
+  const T r_max = s.particles.largest_radius();
   for (auto _ : state) cells.build(s, r_max);
   state.counters["candidates_per_particle"] = double(cells.candidates()) / double(s.particles.size());
 }
@@ -123,7 +123,7 @@ template <class T> void bare_kernel(benchmark::State& state, const System<double
   std::vector<Vec3<T>> branch, relative_velocity;
   std::vector<T> reach;
   CellList<double> cells;
-  cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
+  cells.build(s, s.particles.largest_radius());
   cells.for_each_overlapping_pair(s, [&](std::size_t i, std::size_t j, const Vec3<double>& l) {
     branch.push_back(l.cast<T>());
     relative_velocity.push_back((s.particles.velocity[j] - s.particles.velocity[i]).cast<T>());

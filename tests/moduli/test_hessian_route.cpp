@@ -62,7 +62,7 @@ template <class T> typename Spring::template Params<T> spring_params() {
 }
 
 template <class T> T largest_radius(const System<T>& s) {
-  return *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
+  return s.particles.largest_radius();
 }
 
 template <class T> CellList<T> cells_of(const System<T>& s) {

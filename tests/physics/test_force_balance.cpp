@@ -39,9 +39,9 @@ template <class T> void check_force_balance(const testing::SystemRecipe& recipe)
   const std::size_t n = s.particles.size();
   std::vector<Vec3<T>> net(n, Vec3<T>::Zero());
   std::vector<T> load(n, T(0));
-  T force_sum = 0, elastic = 0, kinetic = 0, r_max = 0;
+  T force_sum = 0, elastic = 0, kinetic = 0;
+  const T r_max = s.particles.largest_radius();
   std::size_t contacts = 0;
-  for (const T& r : s.particles.radius) r_max = std::max(r_max, r);
   for_each_overlapping_pair_all_pairs(s, [&](std::size_t i, std::size_t j, const Vec3<T>& l) {
     using std::sqrt;
     const T distance = sqrt(l.squaredNorm());

@@ -38,7 +38,7 @@ template <class T> T paper_gamma() { return T(1); }
 
 template <class T> ContactSums<T> sums_of(const System<T>& s) {
   CellList<T> cells;
-  cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
+  cells.build(s, s.particles.largest_radius());
   return contact_sums<M>(s, cells, testing::paper_params<T>());
 }
 
@@ -51,7 +51,7 @@ template <class T> Tolerance<T> tolerance_for(const System<T>& s, const T& D) {
   using std::abs;
   using std::max;
   CellList<T> cells;
-  cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
+  cells.build(s, s.particles.largest_radius());
   const T u = eps<T>() / 2, k = stiffness<T>(), gamma = paper_gamma<T>();
   T stress = 0, stress_abs = 0, fabric = 0, fabric_abs = 0, energy = 0, energy_abs = 0;
   std::size_t contacts = 0;
@@ -214,7 +214,7 @@ template <class T> void check_relabelling(const testing::SystemRecipe& recipe, s
   const T u = eps<T>() / 2, V = s.box.volume();
   T stress_abs = 0, fabric_abs = 0;
   CellList<T> cells;
-  cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
+  cells.build(s, s.particles.largest_radius());
   for_each_contact<M>(s, cells, testing::paper_params<T>(), [&](std::size_t i, std::size_t j, const Vec3<T>&, const PairGeometry<T>& g,
                                                const T& f) {
     stress_abs += abs(f) * g.distance;

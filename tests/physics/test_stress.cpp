@@ -46,7 +46,7 @@ template <class M, class T> ContactScale<T> contact_scale(const System<T>& s, co
 
 template <class T> CellList<T> cells_of(const System<T>& s) {
   CellList<T> cells;
-  cells.build(s, *std::max_element(s.particles.radius.begin(), s.particles.radius.end()));
+  cells.build(s, s.particles.largest_radius());
   return cells;
 }
 

@@ -38,7 +38,7 @@ template <class T> PairList<T> cell_list_pairs(const System<T>& s, const T& r_ma
 template <class T> void check_equal_sets(const testing::SystemRecipe& recipe) {
   const System<T> s = testing::build_system<T>(recipe);
   testing::classify_contacts(s);
-  const T r_max = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
+  const T r_max = s.particles.largest_radius();
   const PairList<T> expected = all_pairs(s);  // already in (i, j) order
   RC_LOG() << "contacts: " << expected.size() << "\nthe system as a scene (rerun with veridem run):\n"
            << testing::as_scene_toml(s, "linear_spring = { k = 1e8 }\n");

@@ -146,7 +146,7 @@ TEST(SpatialSort, LeavesTheSlotsInZOrderOfCells) {
   Simulation<Paper, double> sim = paper_simulation(testing::fast_gas<double>(400, 4));
   sim.sort_spatially();
   const System<double>& s = sim.system();
-  const double r_max = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
+  const double r_max = s.particles.largest_radius();
   const double width = r_max + sim.cells().skin() / 2;
   const Vec3<double> L = s.box.edges();
   std::uint64_t previous = 0;

@@ -156,8 +156,8 @@ std::string masses_file(const Particles<double>& p) {
 }
 
 std::string input_deck(const Scene& scene, const System<double>& s, double dt, const std::vector<LammpsStage>& stages) {
-  const double r_max = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
-  const double r_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
+  const double r_max = s.particles.largest_radius();
+  const double r_min = s.particles.smallest_radius();
   const std::size_t every = scene.output.sample_every;
   std::ostringstream in;
   in << "# veridem export lammps " << scene.path << "\n# by " << version_string()

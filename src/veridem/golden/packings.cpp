@@ -97,8 +97,7 @@ Case make_case(const Spec& spec) {
   // positions of size <= L plus radii, so it carries ~4 u (L + 2 r_max) of
   // absolute error; each force k delta inherits it, each sum adds u per term.
   const double u = eps<double>() / 2;
-  double r_max = 0;
-  for (double r : s.particles.radius) r_max = std::max(r_max, r);
+  const double r_max = s.particles.largest_radius();
   const double overlap_error = 4 * u * (L.maxCoeff() + 2 * r_max);
   const std::size_t n = s.particles.size(), contacts = x.contacts.size();
   std::vector<std::size_t> z(n, 0);

@@ -22,7 +22,6 @@
 #include "veridem/integrate/scheme.hpp"
 #include "veridem/partition/spatial_sort.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -173,8 +172,8 @@ template <class Model, class T> class Simulation {
 template <class Model, class T>
 Simulation<Model, T>::Simulation(System<T> system, Params params, T dt, Scheme scheme)
     : s_(std::move(system)), p_(std::move(params)), dt_(dt), scheme_(scheme), strain_at_rate_start_(s_.box.strain) {
-  r_max_ = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
-  r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  r_max_ = s_.particles.largest_radius();
+  r_min_ = s_.particles.smallest_radius();
   cells_.build(s_, r_max_);
   screened_forces();
 }
@@ -186,8 +185,8 @@ Simulation<Model, T>::Simulation(Motion<T> motion, Params params, T dt)
   if (force_.size() != s_.particles.size())
     throw std::invalid_argument("Simulation: " + std::to_string(force_.size()) + " forces for " +
                                 std::to_string(s_.particles.size()) + " particles");
-  r_max_ = *std::max_element(s_.particles.radius.begin(), s_.particles.radius.end());
-  r_min_ = *std::min_element(s_.particles.radius.begin(), s_.particles.radius.end());
+  r_max_ = s_.particles.largest_radius();
+  r_min_ = s_.particles.smallest_radius();
   cells_.build(s_, r_max_);
   sort_.set_steps_since(motion.steps_since_sort);
 }

@@ -45,7 +45,7 @@ template <class T> class CellList {
  public:
   // Builds the list for s with the default skin; r_max is the largest radius.
   void build(const System<T>& s, const T& r_max) {
-    const T r_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
+    const T r_min = s.particles.smallest_radius();
     build(s, r_max, default_skin(r_min));
   }
 

@@ -32,7 +32,6 @@
 #include "veridem/contact/forces.hpp"
 #include "veridem/partition/spatial_sort.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -46,7 +45,7 @@ template <class Model, class T> class Fire {
   // Relaxes at fixed box (the strain rate is set to zero); dt is the scene's step.
   Fire(System<T> system, Params params, const T& dt)
       : s_(std::move(system)), p_(std::move(params)), dt_(dt), dt_max_(10 * dt), alpha_(alpha_start()),
-        r_max_(*std::max_element(s_.particles.radius.begin(), s_.particles.radius.end())) {
+        r_max_(s_.particles.largest_radius()) {
     s_.box.strain_rate.setZero();
     cells_.build(s_, r_max_);
     compute_forces<Model>(s_, cells_, p_, force_);

@@ -9,6 +9,7 @@
 #include "veridem/linalg.hpp"
 #include "veridem/space/periodic_box.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -26,6 +27,10 @@ template <class T> struct Particles {
 
   std::size_t size() const { return radius.size(); }
   std::size_t id_of(std::size_t slot) const { return id.empty() ? slot : id[slot]; }
+  // The extreme radii [m]; the cell list's reach and the shortest contact
+  // time depend on them.  Not for an empty set of particles.
+  const T& largest_radius() const { return *std::max_element(radius.begin(), radius.end()); }
+  const T& smallest_radius() const { return *std::min_element(radius.begin(), radius.end()); }
 };
 
 template <class T> T sphere_volume(const T& radius) { return 4 * pi<T>() * radius * radius * radius / 3; }
