@@ -199,15 +199,8 @@ class Run(unittest.TestCase):
         # another order) but the same moduli within
         # 4 tau |sigma| / e (two relaxations of one state, docs/verification.md)
         # and the same contacts opened and closed (compared by id).
-        sorting = self.path("plain-sorting.h5")
-        with h5py.File(plain, "r") as f, h5py.File(sorting, "w") as g:
-            for name in f:
-                f.copy(name, g)
-            for key, value in f.attrs.items():
-                g.attrs[key] = value
-            scene = f["scene"][()].decode()
-            del g["scene"]
-            g["scene"] = scene.replace("[[stages]]", "[pair_search]\nsort_every = 7\n[[stages]]", 1)
+        sorting = self.with_scene_table(plain, "plain-sorting.h5", "[pair_search]\nsort_every = 7\n")
+        with h5py.File(plain, "r") as f:
             stress = f["stages/4_relax/series/stress"][-1]
         a = json.loads(veridem("moduli", plain, "--json").stdout)
         b = json.loads(veridem("moduli", sorting, "--json").stdout)
@@ -219,6 +212,41 @@ class Run(unittest.TestCase):
             self.assertLessEqual(abs(a[m] - b[m]), tolerance, m)
         self.assertEqual(a["contacts_opened"], b["contacts_opened"])
         self.assertEqual(a["contacts_closed"], b["contacts_closed"])
+
+    def with_scene_table(self, source, name, table):
+        """A copy of the run file source whose stored scene has table before its stages."""
+        copy = self.path(name)
+        with h5py.File(source, "r") as f, h5py.File(copy, "w") as g:
+            for item in f:
+                f.copy(item, g)
+            for key, value in f.attrs.items():
+                g.attrs[key] = value
+            scene = f["scene"][()].decode()
+            del g["scene"]
+            g["scene"] = scene.replace("[[stages]]", table + "[[stages]]", 1)
+        return copy
+
+    def test_moduli_on_a_stored_state_reads_its_probes_and_each_option_replaces_one(self):
+        # `veridem moduli` on a stored state probes as the stored scene's
+        # [probes] says, and an option given replaces that one setting
+        # (scene/probe_settings.hpp, app/measure_impl.hpp).
+        veridem("run", self.write_scene(TWO_COMPRESSIONS_SCENE, "plain.toml"), "-o", self.path("plain.h5"), "-q")
+        probes = '[probes]\namplitude = 3e-6\nunbalanced_force = 1e-8\nrelaxation = "fire"\n'
+        state = self.with_scene_table(self.path("plain.h5"), "probes.h5", probes)
+        stored = json.loads(veridem("moduli", state, "--json").stdout)
+        self.assertEqual((stored["amplitude"], stored["unbalanced_force"], stored["relaxation"]), (3e-6, 1e-8, "fire"))
+        given = json.loads(veridem("moduli", state, "--amplitude", "2e-6", "--unbalanced-force", "1e-7",
+                                   "--relaxation", "damped", "--json").stdout)
+        self.assertEqual((given["amplitude"], given["unbalanced_force"], given["relaxation"]), (2e-6, 1e-7, "damped"))
+        self.assertTrue(stored["relaxed"] and given["relaxed"])
+        # The stored state is relaxed to 1e-6 only, so a relaxation to 1e-8
+        # takes many steps; 1e-9 s is less than one (dt = 4.6e-9 s).
+        self.assertGreater(stored["relaxation_steps"][0], 10)
+        cut = veridem("moduli", state, "--max-duration", "1e-9", "--json", check=False)
+        self.assertEqual(cut.returncode, 3, cut.stderr)
+        short = json.loads(cut.stdout)
+        self.assertFalse(short["relaxed"])
+        self.assertLessEqual(max(short["relaxation_steps"]), 1)
 
     def test_quad_state_is_stored_exactly(self):
         scene = self.write_scene(SMALL_SCENE.format(precision="float128"))

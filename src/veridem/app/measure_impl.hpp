@@ -13,6 +13,7 @@
 #include "veridem/lattice/hcp_lattice.hpp"
 #include "veridem/lattice/lattice.hpp"
 #include "veridem/scene/model_params.hpp"
+#include "veridem/scene/probe_settings.hpp"
 
 #include <chrono>
 #include <stdexcept>
@@ -80,15 +81,13 @@ template <class M, class T> ModuliReport measure(const ModuliInput<M, T>& in, Mo
   return r;
 }
 
-// The options given, else the scene's [probes]; the relaxations sort in space
-// every `sort_every` steps as the scene's stages did ([pair_search]).
-template <class T> ProbeSettings<T> probe_settings(const ModuliRequest& q, const ProbeSpec& defaults, std::size_t sort_every) {
-  return {decimal_option<T>(given_or(q.amplitude, defaults.amplitude.decimal), "--amplitude"),
-          {decimal_option<T>(given_or(q.unbalanced_force, defaults.unbalanced_force.decimal), "--unbalanced-force"),
-           decimal_option<T>(given_or(q.max_duration, defaults.max_duration.decimal), "--max-duration"),
-           q.relaxation.empty() ? relaxation_method(defaults.relaxation, "[probes] relaxation")
-                                : relaxation_method(q.relaxation, "--relaxation")},
-          sort_every};
+// The settings with the options given on the command line in their place.
+template <class T> ProbeSettings<T> with_options(ProbeSettings<T> s, const ModuliRequest& q) {
+  if (!q.amplitude.empty()) s.amplitude = decimal_option<T>(q.amplitude, "--amplitude");
+  if (!q.unbalanced_force.empty()) s.equilibrium.unbalanced_force = decimal_option<T>(q.unbalanced_force, "--unbalanced-force");
+  if (!q.max_duration.empty()) s.equilibrium.max_duration = decimal_option<T>(q.max_duration, "--max-duration");
+  if (!q.relaxation.empty()) s.equilibrium.method = relaxation_method(q.relaxation, "--relaxation");
+  return s;
 }
 
 // An ideal lattice of the paper's spheres and contacts (<r> = 1 mm).
@@ -110,7 +109,7 @@ template <class T> ModuliReport measure_lattice(const ModuliRequest& q) {
                                          : cubic_lattice(kind, q.cells, radius, overlap * 2 * radius, density);
   ModuliInput<Paper, T> in{prestrained_lattice(std::move(lattice), Vec3<T>(-shear, T(0), shear)),
                            make_params<Paper>(k, gamma, gamma_b), contact_duration(reduced_mass(m, m), k, gamma) / 50,
-                           k / (2 * radius), probe_settings<T>(q, ProbeSpec{}, 0)};
+                           k / (2 * radius), with_options(probe_settings<T>(ProbeSpec{}, 0, "the default [probes]"), q)};
   ModuliReport r = measure(in, q.route, q.ldlt_only);
   r.source = q.lattice + " lattice, overlap " + q.overlap + " of the diameter, " + std::to_string(q.cells) +
              (q.lattice == "hcp" ? "^3 orthorhombic cells" : "^3 cubes");
@@ -127,7 +126,7 @@ template <class T> ModuliReport measure_state(const ModuliRequest& q) {
   const std::string stage = q.stage.empty() ? stage_names(file).back() : q.stage;
   System<T> system = read_state<T>(file, stage);  // the box at rest
   return with_model(scene.model_index, [&]<class M>() {
-    ModuliInput<M, T> in{std::move(system), model_params<M, T>(scene), dt, k_star, probe_settings<T>(q, scene.probes, scene.sort_every)};
+    ModuliInput<M, T> in{std::move(system), model_params<M, T>(scene), dt, k_star, with_options(probe_settings<T>(scene), q)};
     ModuliReport r = measure(in, q.route, q.ldlt_only);
     r.source = q.state_file + ", stage " + stage;
     return r;

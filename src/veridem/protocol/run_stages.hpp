@@ -7,6 +7,7 @@
 #include "veridem/protocol/stages.hpp"
 #include "veridem/protocol/starting_point.hpp"
 #include "veridem/scene/model_params.hpp"
+#include "veridem/scene/probe_settings.hpp"
 
 #include <chrono>
 #include <optional>
@@ -41,10 +42,7 @@ StagedRun<T> run_stages(const Scene& scene, Progress& progress, const Checkpoint
   Simulation<M, T> sim = resumed ? Simulation<M, T>(std::move(resumed->motion), params, resumed->dt)
                                  : Simulation<M, T>(std::move(start->system), params, start->dt, scene.scheme);
   sim.sort_spatially_every(scene.sort_every);
-  const ProbeSettings<T> probes{scene.probes.amplitude.as<T>(),
-                                {scene.probes.unbalanced_force.as<T>(), scene.probes.max_duration.as<T>(),
-                                 relaxation_method(scene.probes.relaxation, scene.path + ": [probes] relaxation")},
-                                scene.sort_every};
+  const ProbeSettings<T> probes = probe_settings<T>(scene);
   StagedRun<T> out{{}, resumed ? resumed->dt : start->dt, resumed ? resumed->k_star : start->k_star};
   std::size_t i = 0;
   if (resumed) {
