@@ -122,6 +122,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"number underflowing a double (was an escaping std::out_of_range, fuzz_scene in CI)",
                  replaced("gamma = 1", "gamma = 1e-4003"), "is outside the range of a double"},
         BadScene{"number overflowing a double", replaced("k = 1e8", "k = 1e400"), "s.toml:10:"},
+        // A float scene reads its numbers as floats: one that fits a double but
+        // not a float was an escaping std::out_of_range ("stof") at the first
+        // reading, e.g. by `veridem moduli` of a stored state.
+        BadScene{"number underflowing a float in a float scene",
+                 replaced("precision = \"double\"", "precision = \"float\"") + "[probes]\nunbalanced_force = 1e-40\n",
+                 "s.toml:19:20: 'unbalanced_force': 1e-40 is outside the range of a float, the scene's precision"},
+        BadScene{"number overflowing a float in a float scene", replaced("precision = \"double\"", "precision = \"float\"") + "[probes]\nmax_duration = 1e39\n",
+                 "s.toml:19:16: 'max_duration': 1e39 is outside the range of a float"},
         BadScene{"no [particles] (was a crash)", replaced("[particles]\ncount = 20\ndensity = 2000\nradius = { distribution = \"uniform\", mean = 1e-3, width_ratio = 3 }\n", ""),
                  "missing section [particles]"},
         BadScene{"no [box] (was a crash)", replaced("[box]\nvolume_fraction = 0.1\n", ""), "missing section [box]"},

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -34,6 +35,7 @@ namespace {
 struct Reader {
   std::string file;
   std::vector<std::string> lines;
+  Precision precision = Precision::double_;  // the scene's, read before any number
 
   SourcePlace place(const toml::node& node) const {
     const auto& b = node.source().begin;
@@ -77,6 +79,11 @@ struct Reader {
     // toml++ rounds 1e-400 to 0 silently; the decimal text would later not read as a double
     if (errno == ERANGE)
       fail(where, "'" + key + "': " + token + " is outside the range of a double (magnitudes 2.2e-308 to 1.8e308, or 0)");
+    // The wider precisions hold every double; float does not, and its reading
+    // (from_decimal) would fail far from the scene.
+    errno = 0;
+    if (precision == Precision::single && !token.empty() && (std::strtof(token.c_str(), nullptr), errno == ERANGE))
+      fail(where, "'" + key + "': " + token + " is outside the range of a float, the scene's precision (magnitudes 1.2e-38 to 3.4e38, or 0)");
     if (token.empty() || parsed != *value) fail(where, "'" + key + "': write the number in plain decimal notation");
     return {token, *value, where};
   }
@@ -529,6 +536,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
       r.fail(*p, message);
     }
     scene.precision = static_cast<Precision>(found - std::begin(precision_names));
+    r.precision = scene.precision;
   }
   auto section = [&](const char* key) -> const toml::table& {
     const toml::node* n = root.get(key);
