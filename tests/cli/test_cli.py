@@ -229,24 +229,23 @@ class Run(unittest.TestCase):
     def test_moduli_on_a_stored_state_reads_its_probes_and_each_option_replaces_one(self):
         # `veridem moduli` on a stored state probes as the stored scene's
         # [probes] says, and an option given replaces that one setting
-        # (scene/probe_settings.hpp, app/measure_impl.hpp).
+        # (scene/probe_settings.hpp, app/measure_impl.hpp).  The stored
+        # max_duration, 1e-9 s, is ceil(1e-9 s / dt) = one step (dt = 4.6e-9 s):
+        # too short for any relaxation, since the state is relaxed to 1e-6 only.
         veridem("run", self.write_scene(TWO_COMPRESSIONS_SCENE, "plain.toml"), "-o", self.path("plain.h5"), "-q")
-        probes = '[probes]\namplitude = 3e-6\nunbalanced_force = 1e-8\nrelaxation = "fire"\n'
+        probes = '[probes]\namplitude = 3e-6\nunbalanced_force = 1e-8\nmax_duration = 1e-9\nrelaxation = "fire"\n'
         state = self.with_scene_table(self.path("plain.h5"), "probes.h5", probes)
-        stored = json.loads(veridem("moduli", state, "--json").stdout)
-        self.assertEqual((stored["amplitude"], stored["unbalanced_force"], stored["relaxation"]), (3e-6, 1e-8, "fire"))
-        given = json.loads(veridem("moduli", state, "--amplitude", "2e-6", "--unbalanced-force", "1e-7",
-                                   "--relaxation", "damped", "--json").stdout)
-        self.assertEqual((given["amplitude"], given["unbalanced_force"], given["relaxation"]), (2e-6, 1e-7, "damped"))
-        self.assertTrue(stored["relaxed"] and given["relaxed"])
-        # The stored state is relaxed to 1e-6 only, so a relaxation to 1e-8
-        # takes many steps; 1e-9 s is less than one (dt = 4.6e-9 s).
-        self.assertGreater(stored["relaxation_steps"][0], 10)
-        cut = veridem("moduli", state, "--max-duration", "1e-9", "--json", check=False)
+        cut = veridem("moduli", state, "--json", check=False)
         self.assertEqual(cut.returncode, 3, cut.stderr)
-        short = json.loads(cut.stdout)
-        self.assertFalse(short["relaxed"])
-        self.assertLessEqual(max(short["relaxation_steps"]), 1)
+        stored = json.loads(cut.stdout)
+        self.assertEqual((stored["amplitude"], stored["unbalanced_force"], stored["relaxation"]), (3e-6, 1e-8, "fire"))
+        self.assertFalse(stored["relaxed"])
+        self.assertEqual(stored["relaxation_steps"], [1, 1, 1])
+        given = json.loads(veridem("moduli", state, "--amplitude", "2e-6", "--unbalanced-force", "1e-7", "--max-duration",
+                                   "0.01", "--relaxation", "damped", "--json").stdout)
+        self.assertEqual((given["amplitude"], given["unbalanced_force"], given["relaxation"]), (2e-6, 1e-7, "damped"))
+        self.assertTrue(given["relaxed"])
+        self.assertGreater(given["relaxation_steps"][0], 1)
 
     def test_quad_state_is_stored_exactly(self):
         scene = self.write_scene(SMALL_SCENE.format(precision="float128"))

@@ -1,6 +1,7 @@
 // A [probes] table -> the probes' settings, read from the exact decimal text
 // in the precision of the run.  The one reader: a run's probe stage and
-// `veridem moduli` on a stored state both start from it.
+// `veridem moduli` (a stored state's table, or the defaults for a lattice)
+// both start from it.
 #pragma once
 
 #include "veridem/moduli/probe.hpp"
