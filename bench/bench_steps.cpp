@@ -1,8 +1,8 @@
 // Whole time steps of the paper's model on a jammed packing: particle-steps
 // per second in every precision, the cost of each effect, the scaling with
-// N, and the bare contact arithmetic per precision (what a wider type costs
-// without any pair search or memory traffic around it: the spring alone, and
-// the paper's spring and dashpot).
+// N, and the bare arithmetic per precision (what a wider type costs without
+// any pair search or memory traffic around it: the spring alone, the paper's
+// spring and dashpot, and everything a step computes).
 //
 //   build/bin/bench_steps PACKING.h5 [SMALL_PACKING.h5] [benchmark flags]
 //
@@ -145,6 +145,59 @@ template <class T> void bare_kernel(benchmark::State& state, const System<double
   state.counters["contacts_per_s"] = benchmark::Counter(double(branch.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The arithmetic of a whole step of the paper's model in T on fixed arrays,
+// with no pair search, gather or scatter: per contact what Steps/<T> does
+// (the minimum image, the overlap rate with the box's flow, the law, the
+// force added to both particles' sums), per particle the background drag,
+// both half kicks and the drift.  BareKernelPaper leaves out all but the law.
+template <class T> void bare_step(benchmark::State& state, const System<double>& s) {
+  struct Contact {
+    Vec3<T> x_i, x_j, v_i, v_j;
+    T reach;
+  };
+  const Particles<double>& p = s.particles;
+  std::vector<Contact> contacts;
+  CellList<double> cells;
+  cells.build(s, p.largest_radius());
+  cells.for_each_overlapping_pair(s, [&](std::size_t i, std::size_t j, const Vec3<double>&) {
+    contacts.push_back({p.position[i].cast<T>(), p.position[j].cast<T>(), p.velocity[i].cast<T>(), p.velocity[j].cast<T>(),
+                        T(p.radius[i]) + T(p.radius[j])});
+  });
+  std::vector<Vec3<T>> x, v, f(p.size());
+  std::vector<T> m;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    x.push_back(p.position[i].cast<T>());
+    v.push_back(p.velocity[i].cast<T>());
+    m.push_back(T(p.mass[i]));
+  }
+  const Vec3<T> L = s.box.edges().cast<T>(), box_rate = Vec3<T>::Zero();
+  const T k = 100000000, gamma = 1, gamma_b = T(1) / 10, dt = T(paper_dt(s));
+  for (auto _ : state) {
+    Vec3<T> on_i = Vec3<T>::Zero(), on_j = Vec3<T>::Zero();
+    for (const Contact& c : contacts) {
+      using std::sqrt;
+      const Vec3<T> l = minimum_image(c.x_i, c.x_j, L);
+      const T d = sqrt(l.squaredNorm());
+      const Vec3<T> n = l / d;
+      const T overlap_rate = -n.dot(c.v_j - c.v_i + box_rate.cwiseProduct(l));
+      const Vec3<T> force = (k * (c.reach - d) + gamma * overlap_rate) * n;
+      on_i -= force;
+      on_j += force;
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      f[i] = -gamma_b * v[i];
+      v[i] += (dt / 2) * f[i] / m[i];
+      x[i] += dt * v[i];
+      v[i] += (dt / 2) * f[i] / m[i];
+    }
+    benchmark::DoNotOptimize(on_i);
+    benchmark::DoNotOptimize(on_j);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["contacts_per_particle"] = double(contacts.size()) / double(x.size());
+}
+
 // One sort of the particles in space, with the list's rebuild that follows
 // it: per step, a sort every 1000 steps costs a thousandth of this.
 template <class T> void spatial_sort(benchmark::State& state, const System<T>& s) {
@@ -178,6 +231,10 @@ template <class T> void register_precision(const std::string& file) {
       static const System<double> s = read_state<double>(file);
       bare_kernel<T>(st, s, dashpot);
     })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(("BareStep/" + name).c_str(), [file](benchmark::State& st) {
+    static const System<double> s = read_state<double>(file);
+    bare_step<T>(st, s);
+  })->Unit(benchmark::kMicrosecond);
 }
 
 void register_all(const std::string& packing, const std::string& small) {
