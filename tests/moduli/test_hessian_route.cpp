@@ -61,13 +61,9 @@ template <class T> typename Spring::template Params<T> spring_params() {
   return p;
 }
 
-template <class T> T largest_radius(const System<T>& s) {
-  return s.particles.largest_radius();
-}
-
 template <class T> CellList<T> cells_of(const System<T>& s) {
   CellList<T> cells;
-  cells.build(s, largest_radius(s));
+  cells.build(s, s.particles.largest_radius());
   return cells;
 }
 

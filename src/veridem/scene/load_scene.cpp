@@ -81,9 +81,12 @@ struct Reader {
       fail(where, "'" + key + "': " + token + " is outside the range of a double (magnitudes 2.2e-308 to 1.8e308, or 0)");
     // The wider precisions hold every double; float does not, and its reading
     // (from_decimal) would fail far from the scene.
-    errno = 0;
-    if (precision == Precision::single && !token.empty() && (std::strtof(token.c_str(), nullptr), errno == ERANGE))
-      fail(where, "'" + key + "': " + token + " is outside the range of a float, the scene's precision (magnitudes 1.2e-38 to 3.4e38, or 0)");
+    if (precision == Precision::single && !token.empty()) {
+      errno = 0;
+      std::strtof(token.c_str(), nullptr);
+      if (errno == ERANGE)
+        fail(where, "'" + key + "': " + token + " is outside the range of a float, the scene's precision (magnitudes 1.2e-38 to 3.4e38, or 0)");
+    }
     if (token.empty() || parsed != *value) fail(where, "'" + key + "': write the number in plain decimal notation");
     return {token, *value, where};
   }
